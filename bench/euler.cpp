@@ -258,9 +258,7 @@ int main(int argc, char** argv) {
       "warm-up {} steps, timed {} steps, best of {} repetitions (thread counts interleaved)\n\n",
       o.warmup, o.steps, o.repeat);
   std::vector<Phases> best(o.threads.size());
-  std::vector<double> reference;
-  std::uint64_t reference_hash = 0;
-  bool identical = true;
+  SameState same;
   long long allocations = 0;
   RunResult last;
   const double per = 1e9 / (cells * o.steps);
@@ -273,16 +271,7 @@ int main(int argc, char** argv) {
           "  repetition {} threads {}: step {:7.1f} ns/cell-step, CPU share {:3.0f} %, load "
           "average {}\n",
           rep, o.threads[ti], r.time.step * per, 100.0 * r.time.share, load_average());
-      if (reference.empty()) {
-        reference = r.state;
-        reference_hash = fnv1a(reference);
-      } else if (r.state.size() != reference.size() ||
-                 std::memcmp(r.state.data(), reference.data(), reference.size() * sizeof(double)) !=
-                     0) {
-        identical = false;
-        fmt::print("  state differs from the first run: hash {:016x} vs {:016x}\n", fnv1a(r.state),
-                   reference_hash);
-      }
+      same.check(r.state);
       last = std::move(r);
     }
   fmt::print(
@@ -302,7 +291,7 @@ int main(int argc, char** argv) {
   fmt::print(
       "\nbitwise identical state for every repetition and thread count: {} (hash {:016x}, "
       "{} values)\n",
-      identical ? "PASS" : "FAIL", reference_hash, reference.size());
+      same.identical() ? "PASS" : "FAIL", same.hash(), same.size());
   fmt::print("heap allocations in the timed loops: {} ({})\n", allocations,
              allocations == 0 ? "PASS" : "FAIL");
   const double one = best[0].step * per;
@@ -311,5 +300,5 @@ int main(int argc, char** argv) {
     fmt::print("target (issue 6): at most {:.0f} ns per cell-step on one core{}: {} ({:.1f} ns)\n",
                target, o.water_air ? " for water-air" : " (CloverLeaf3D: 157 ns)",
                one <= target ? "MET" : "NOT MET", one);
-  return identical && allocations == 0 ? 0 : 1;
+  return same.identical() && allocations == 0 ? 0 : 1;
 }

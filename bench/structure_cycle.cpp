@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
-#include <cstring>
 #include <limits>
 
 #include "bench/support.hpp"
@@ -167,9 +166,7 @@ int report_cycle(const CycleSubject& s, const CycleRuns& o) {
   for (Phases& p : best)
     p.step = p.stable = p.predict = p.forces = p.correct = p.kernel =
         std::numeric_limits<double>::infinity();
-  std::vector<double> reference;
-  std::uint64_t reference_hash = 0;
-  bool identical = true;
+  SameState same;
   long long allocations = 0;
   RunResult last;
   const double per = 1e9 / (static_cast<double>(s.elements) * o.steps);
@@ -183,16 +180,7 @@ int report_cycle(const CycleSubject& s, const CycleRuns& o) {
           "share {:3.0f} %, load average {}\n",
           rep, o.threads[ti], r.time.step * per, r.time.kernel * per, 100.0 * r.time.share,
           load_average());
-      if (reference.empty()) {
-        reference = std::move(r.state);
-        reference_hash = fnv1a(reference);
-      } else if (r.state.size() != reference.size() ||
-                 std::memcmp(r.state.data(), reference.data(), reference.size() * sizeof(double)) !=
-                     0) {
-        identical = false;
-        fmt::print("  state differs from the first run: hash {:016x} vs {:016x}\n", fnv1a(r.state),
-                   reference_hash);
-      }
+      same.check(r.state);
       last = std::move(r);
     }
   }
@@ -231,9 +219,9 @@ int report_cycle(const CycleSubject& s, const CycleRuns& o) {
   fmt::print(
       "{}: final state bitwise identical for threads {} over {} repetitions (hash "
       "{:016x}, {} values)\n",
-      identical ? "PASS" : "FAIL", fmt::join(o.threads, ", "), o.repeat, reference_hash,
-      reference.size());
-  ok = ok && identical;
+      same.identical() ? "PASS" : "FAIL", fmt::join(o.threads, ", "), o.repeat, same.hash(),
+      same.size());
+  ok = ok && same.identical();
   fmt::print("{}: {} heap allocations in the timed step and kernel loops\n",
              allocations == 0 ? "PASS" : "FAIL", allocations);
   ok = ok && allocations == 0;

@@ -1,7 +1,10 @@
 #include "bench/support.hpp"
 
+#include <fmt/format.h>
+
 #include <atomic>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <new>
@@ -50,6 +53,20 @@ std::uint64_t fnv1a(const std::vector<double>& v) {
     h *= 1099511628211ull;
   }
   return h;
+}
+
+void SameState::check(const std::vector<double>& state) {
+  if (reference_.empty()) {
+    reference_ = state;
+    hash_ = fnv1a(reference_);
+    return;
+  }
+  if (state.size() != reference_.size() ||
+      std::memcmp(state.data(), reference_.data(), reference_.size() * sizeof(double)) != 0) {
+    identical_ = false;
+    fmt::print("  state differs from the first run: hash {:016x} vs {:016x}\n", fnv1a(state),
+               hash_);
+  }
 }
 
 std::string isa() {

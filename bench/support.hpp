@@ -23,4 +23,19 @@ std::string load_average();  // "1 5 15" minute averages from /proc/loadavg
 std::uint64_t fnv1a(const std::vector<double>& v);
 std::string isa();  // the vector instruction set compiled for
 
+// The final states of every repetition and thread count compared byte for byte with the first
+// one (results must not depend on the thread count); a difference is printed when found.
+class SameState {
+ public:
+  void check(const std::vector<double>& state);
+  bool identical() const { return identical_; }
+  std::uint64_t hash() const { return hash_; }  // of the first state
+  std::size_t size() const { return reference_.size(); }
+
+ private:
+  std::vector<double> reference_;
+  std::uint64_t hash_ = 0;
+  bool identical_ = true;
+};
+
 }  // namespace plunge::bench

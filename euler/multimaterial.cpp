@@ -24,9 +24,10 @@
 // - After the update: the closure of mixture.hpp (pressure relaxation and energy correction),
 //   which leaves partial densities, momentum and total energy untouched: they are conserved to
 //   round-off.
-// Gravity is the plain source rho g (the well-balanced hydrostatic reference of the
-// single-material path is not built for mixtures); the ghosts of walls along gravity carry the
-// hydrostatic extrapolation of the pressure (fill_ghosts), so that a liquid rests on the floor.
+// Gravity is the source rho g, balanced by the hydrostatic pressure reconstruction along gravity
+// (NoHydro/ScalarHydro/ArrayHydro below: a column at rest, free surface included, stays at rest
+// to round-off); the ghosts of walls along gravity carry the hydrostatic extrapolation of the
+// pressure (fill_ghosts).
 #include <fmt/format.h>
 #include <omp.h>
 
@@ -118,6 +119,21 @@ void EulerSolver::mm_allocate() {
     s.pure_p.assign(nx, 0.0);
     s.pure_c.assign(nx, 0.0);
     s.cell.assign(nx, MmPrimCell{});
+  }
+  mm_g_half_.clear();
+  mm_g_below_.clear();
+  mm_g_above_.clear();
+  if (gravity_axis_ >= 0) {
+    const std::vector<double>& w = grid_.axis(gravity_axis_).width;
+    const std::size_t nl = w.size();
+    mm_g_half_.assign(nl, 0.0);
+    mm_g_below_.assign(nl, 0.0);
+    mm_g_above_.assign(nl, 0.0);
+    for (std::size_t l = 0; l < nl; ++l) {
+      mm_g_half_[l] = 0.5 * gravity_ * w[l];
+      if (l > 0) mm_g_below_[l] = 0.5 * gravity_ * (w[l - 1] + w[l]);
+      if (l + 1 < nl) mm_g_above_[l] = 0.5 * gravity_ * (w[l] + w[l + 1]);
+    }
   }
   for (int s = 0; s < kSides; ++s)
     side_flux_mm_[static_cast<std::size_t>(s)].assign(
@@ -505,19 +521,64 @@ void mm_mix(double* __restrict f, int nm_runtime, int count, std::size_t stride)
   }
 }
 
+// Hydrostatic pressure reconstruction along gravity: in the direction of gravity the pressure of
+// cell i is reconstructed as its local hydrostatic line p_i + rho_i g (x - x_i) plus the limited
+// deviation of the neighbours from that line, void neighbours (p = 0) included, and each face
+// value kept between the two cells' pressures. A column at rest then has equal pressures on both
+// sides of every face, and the face pressures balance the source rho g exactly, free surface
+// included (the water cell below void reaches p = 0 at its top face); a free-falling blob has no
+// deviation slope from its uniform pressure, so it falls. Elsewhere (other directions, no
+// gravity) NoHydro keeps the plain reconstruction.
+struct NoHydro {
+  static constexpr bool kOn = false;
+  double half(int) const { return 0.0; }
+  double below(int) const { return 0.0; }
+  double above(int) const { return 0.0; }
+};
+struct ScalarHydro {  // rows across gravity: one level per row
+  static constexpr bool kOn = true;
+  double h, b, a;  // g h / 2, g dx to the centres below and above
+  double half(int) const { return h; }
+  double below(int) const { return b; }
+  double above(int) const { return a; }
+};
+struct ArrayHydro {  // rows along gravity (x): one level per cell
+  static constexpr bool kOn = true;
+  const double *h, *b, *a;
+  double half(int i) const { return h[i]; }
+  double below(int i) const { return b[i]; }
+  double above(int i) const { return a[i]; }
+};
+
 // Both face states (minus, plus) of `count` cells from padded index base, neighbours at +-st:
-// velocity and pressure with the limiter where the three stencil cells hold mass, each
+// velocity and pressure with the limiter where the three stencil cells hold mass (the pressure
+// along gravity by the hydrostatic reconstruction above), each
 // material's density and energy where the three hold the material, volume fractions by THINC
 // (a scalar pass: its exponential is taken only inside an interface), then the normalised
 // fractions and the mixture density and energy of each face.
-template <Limiter L, int NM, class Cm, class Cp>
+template <Limiter L, int NM, class Cm, class Cp, class Hy = NoHydro>
 void mm_states(const MmView& v, int nm_runtime, std::ptrdiff_t base, std::ptrdiff_t st, int count,
-               Cm cm, Cp cp, double* __restrict minus, double* __restrict plus,
-               std::size_t stride) {
+               Cm cm, Cp cp, double* __restrict minus, double* __restrict plus, std::size_t stride,
+               const Hy& hy = {}) {
   const int nm = NM > 0 ? NM : nm_runtime;
   const double* __restrict rho = v.rho + base;
   const double* const q4[4] = {v.un + base, v.ut1 + base, v.ut2 + base, v.p + base};
-  for (int w = 0; w < 4; ++w) {  // kUn, kUt1, kUt2, kP
+  const int plain = Hy::kOn ? 3 : 4;  // variables with the plain reconstruction
+  if constexpr (Hy::kOn) {
+    const double* __restrict q = v.p + base;
+    double* __restrict m = minus + static_cast<std::size_t>(kP) * stride;
+    double* __restrict p = plus + static_cast<std::size_t>(kP) * stride;
+#pragma omp simd
+    for (int i = 0; i < count; ++i) {
+      const double r = rho[i];
+      const double dm = q[i] - q[i - st] - r * hy.below(i);
+      const double dp = q[i + st] - q[i] - r * hy.above(i);
+      const double s = Slope<L>::of(cm[i] * dm, cp[i] * dp) + r * hy.half(i);
+      m[i] = std::clamp(q[i] - s, std::min(q[i - st], q[i]), std::max(q[i - st], q[i]));
+      p[i] = std::clamp(q[i] + s, std::min(q[i], q[i + st]), std::max(q[i], q[i + st]));
+    }
+  }
+  for (int w = 0; w < plain; ++w) {  // kUn, kUt1, kUt2 (and kP without gravity)
     const double* __restrict q = q4[w];
     double* __restrict m = minus + static_cast<std::size_t>(w) * stride;
     double* __restrict p = plus + static_cast<std::size_t>(w) * stride;
@@ -790,15 +851,27 @@ void EulerSolver::mm_sweep_tile(const Tile& t, MmScratch& s, int stage, double d
   const GridAxis& gxa = grid_.axis(0);
   const GridAxis& gya = grid_.axis(1);
   const GridAxis& gza = grid_.axis(2);
+  // Rows across gravity: the hydrostatic reconstruction at the row's level.
+  auto hydro_at = [&](std::size_t l) {
+    return ScalarHydro{mm_g_half_[l], mm_g_below_[l], mm_g_above_[l]};
+  };
   auto states_y = [&](int j, int k, double* qm, double* qp) {
     const std::size_t l = static_cast<std::size_t>(j + gya.ghosts);
-    mm_states<L, NM>(vy, nm, grid_.pad(0, j, k), grid_.pad_stride(1), nx,
-                     ScalarCoef{gya.coef_minus[l]}, ScalarCoef{gya.coef_plus[l]}, qm, qp, stride);
+    const ScalarCoef cm{gya.coef_minus[l]}, cp{gya.coef_plus[l]};
+    const std::ptrdiff_t b = grid_.pad(0, j, k), st = grid_.pad_stride(1);
+    if (gravity_axis_ == 1)
+      mm_states<L, NM>(vy, nm, b, st, nx, cm, cp, qm, qp, stride, hydro_at(l));
+    else
+      mm_states<L, NM>(vy, nm, b, st, nx, cm, cp, qm, qp, stride);
   };
   auto states_z = [&](int j, int k, double* qm, double* qp) {
     const std::size_t l = static_cast<std::size_t>(k + gza.ghosts);
-    mm_states<L, NM>(vz, nm, grid_.pad(0, j, k), grid_.pad_stride(2), nx,
-                     ScalarCoef{gza.coef_minus[l]}, ScalarCoef{gza.coef_plus[l]}, qm, qp, stride);
+    const ScalarCoef cm{gza.coef_minus[l]}, cp{gza.coef_plus[l]};
+    const std::ptrdiff_t b = grid_.pad(0, j, k), st = grid_.pad_stride(2);
+    if (gravity_axis_ == 2)
+      mm_states<L, NM>(vz, nm, b, st, nx, cm, cp, qm, qp, stride, hydro_at(l));
+    else
+      mm_states<L, NM>(vz, nm, b, st, nx, cm, cp, qm, qp, stride);
   };
   const bool ax = active_[0], ay = active_[1], az = active_[2];
   double* xm = s.xm.data();
@@ -843,8 +916,16 @@ void EulerSolver::mm_sweep_tile(const Tile& t, MmScratch& s, int stage, double d
       const std::size_t c0 = static_cast<std::size_t>(grid_.cell(0, j, k));
       if (ax) {
         const std::ptrdiff_t p0 = grid_.pad(-1, j, k);
-        mm_states<L, NM>(vx, nm, p0, 1, nx + 2, ArrayCoef{gxa.coef_minus.data() + gxa.ghosts - 1},
-                         ArrayCoef{gxa.coef_plus.data() + gxa.ghosts - 1}, xm, xp, stride);
+        const ArrayCoef cm{gxa.coef_minus.data() + gxa.ghosts - 1};
+        const ArrayCoef cp{gxa.coef_plus.data() + gxa.ghosts - 1};
+        if (gravity_axis_ == 0) {
+          const std::size_t l0 = static_cast<std::size_t>(gxa.ghosts - 1);
+          mm_states<L, NM>(
+              vx, nm, p0, 1, nx + 2, cm, cp, xm, xp, stride,
+              ArrayHydro{mm_g_half_.data() + l0, mm_g_below_.data() + l0, mm_g_above_.data() + l0});
+        } else {
+          mm_states<L, NM>(vx, nm, p0, 1, nx + 2, cm, cp, xm, xp, stride);
+        }
         // Face f between cells f - 1 (plus state at index f) and f (minus state at f + 1).
         mm_fluxes<LowMach, NM>(nm, nx + 1, xp, xm + 1, stride, c, mach, p0, p0 + 1,
                                EndWalls{mirror(0), mirror(1), nx}, fx, fstride);
@@ -996,7 +1077,8 @@ void EulerSolver::mm_update_row(int stage, double dt, int j, int k, const double
       xo[i] = combine(x0[i], x1[i], 0.0 - r[i]);
     return;
   }
-  // Gravity: the plain source rho g, summed over the row in order for the books.
+  // Gravity: the source rho g (balanced by the hydrostatic reconstruction of mm_states), summed
+  // over the row in order for the books.
   double bm = 0.0, be = 0.0;
   for (int i = 0; i < nx; ++i) {
     const std::size_t c = c0 + static_cast<std::size_t>(i);

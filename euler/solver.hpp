@@ -13,7 +13,10 @@
 // and the momentum source is (rho / rho_eq) (p_eq(k+1/2) - p_eq(k-1/2)) / dz, so that the
 // equilibrium is kept to the last bit (Kaeppeli & Mishra 2014, J. Comput. Phys. 259:199;
 // Berberich, Chandrashekar & Klingenberg 2021, Comput. Fluids 219:104858). The energy source is
-// the work of that force. Without a hydrostatic initialisation the source is plain rho g.
+// the work of that force. Without a hydrostatic initialisation the source is plain rho g. The
+// multi-material path (several materials, free surfaces) has no global reference: its source is
+// rho g, balanced by a local hydrostatic reconstruction of the pressure along gravity
+// (multimaterial.cpp), which keeps a column at rest, free surface on a cell face included.
 //
 // Each step's arrays are allocated in the constructor, after the memory estimate has been
 // checked against the budget; the step allocates nothing. Loops run in parallel over tiles of
@@ -256,6 +259,9 @@ class EulerSolver {
   bool multi_ = false;
   int void_index_ = -1;               // the void material, -1 without one (data)
   std::vector<MixtureMaterial> mix_;  // per material (data)
+  // Along the gravity axis with ghosts (data): g h_l / 2 and g times the distances from centre l
+  // to the centres l - 1 and l + 1, for the hydrostatic pressure reconstruction of the sweep.
+  std::vector<double> mm_g_half_, mm_g_below_, mm_g_above_;
   // Per material, with ghost layers: volume fraction, material density, specific energy
   // (primitives of the stage); interior: material pressure after the closure.
   std::vector<std::vector<double>> mat_alpha_, mat_rho_, mat_e_, mat_p_;

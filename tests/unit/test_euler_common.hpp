@@ -2,6 +2,7 @@
 // Helpers of the Euler tests: grids, runs to a time, exact-solution comparisons.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "euler/solver.hpp"
@@ -19,6 +20,53 @@ inline EulerMaterial stiffened_water(double gamma = 4.4, double p_inf = 6e8) {
   w.gamma = gamma;
   w.p_inf = p_inf;
   return {"water", w, false};
+}
+
+inline EulerMaterial air(double gamma = 1.4) {
+  StiffenedGasEos a;  // ideal gas as the stiffened gas with p_inf = 0 (same EOS family)
+  a.gamma = gamma;
+  return {"air", a, false};
+}
+
+inline EulerMaterial void_material() {
+  return {"void", VoidEos{}, false};
+}
+
+// One material's state in a region.
+struct Part {
+  double alpha = 0.0, density = 0.0, pressure = 0.0;
+};
+
+// Fills the state directly (as the case builder does): per material alpha, partial density and
+// the specific energy from (rho, p), one velocity, total energy; then refresh().
+inline void fill_parts(EulerSolver& s, const std::function<std::vector<Part>(const Vec3&)>& parts,
+                       const std::function<Vec3(const Vec3&)>& velocity) {
+  EulerState& st = s.state();
+  const EulerGrid& g = s.grid();
+  for (int k = 0; k < g.n(2); ++k)
+    for (int j = 0; j < g.n(1); ++j)
+      for (int i = 0; i < g.n(0); ++i) {
+        const std::size_t c = static_cast<std::size_t>(g.cell(i, j, k));
+        const Vec3 x = g.centre(i, j, k);
+        const std::vector<Part> p = parts(x);
+        double rho = 0.0, rhoe = 0.0;
+        for (std::size_t m = 0; m < p.size(); ++m) {
+          MaterialFields& f = st.materials[m];
+          const EosModel& eos = s.materials()[m].eos;
+          f.alpha[c] = p[m].alpha;
+          f.partial_density[c] = p[m].alpha * p[m].density;
+          f.energy[c] = p[m].density > 0.0 && has_energy_rp(eos)
+                            ? energy_rp(eos, p[m].density, p[m].pressure)
+                            : 0.0;
+          rho += f.partial_density[c];
+          rhoe += f.partial_density[c] * f.energy[c];
+        }
+        const Vec3 u = velocity(x);
+        for (int a = 0; a < 3; ++a)
+          st.momentum[static_cast<std::size_t>(a)][c] = rho * u[a];
+        st.energy[c] = rhoe + 0.5 * rho * u.squaredNorm();
+      }
+  s.refresh();
 }
 
 // A tube of n cells along `axis` on [0, length], one cell across, walls everywhere.

@@ -166,6 +166,78 @@ double gresho_kinetic_ratio(bool low_mach, double mach, int n, double turns) {
   return s.totals().kinetic / k0;
 }
 
+// A water column with a free surface: water (Tait, c0 = 25 m/s as in cases/dam-break) in the
+// lower H of a closed box, void above, on the multi-material path. `surface_cells` places the
+// surface in cell units (a fraction puts it inside a cell). Returns max |u| over 2 sqrt(H / g).
+double free_surface_column_speed(double surface_cells) {
+  const double g = 9.80665, h = 0.1 / 32.0;
+  const double height = surface_cells * h;
+  TaitEos tait;
+  tait.rho0 = 1000.0;
+  tait.b = 1000.0 * 25.0 * 25.0 / 7.0;
+  tait.n = 7.0;
+  tait.p_min = 0.0;
+  EulerGridSpec grid;
+  grid.min = Vec3::Zero();
+  grid.cells = {1, 1, 40};  // a column of one cell across: walls on the sides
+  grid.max = Vec3(h, h, 40 * h);
+  EulerOptions o;
+  o.gravity = Vec3(0, 0, -g);
+  const std::vector<EulerMaterial> materials{{"water", tait, false}, void_material()};
+  EulerSolver s(grid, materials, o);
+  // Column from the top as euler/setup.cpp fills it: p at a centre is g times the mass per
+  // area above it, the cell's own taken as spread evenly over it.
+  const int nz = grid.cells[2];
+  std::vector<double> alpha(static_cast<std::size_t>(nz)), rho(alpha.size()), pres(alpha.size());
+  double above = 0.0;
+  for (int k = nz - 1; k >= 0; --k) {
+    const double a = std::clamp((height - k * h) / h, 0.0, 1.0);
+    double r = tait.rho0, p = 0.0;
+    for (int pass = 0; pass < 20; ++pass) {
+      p = g * (above + 0.5 * a * r * h);
+      r = tait.rho0 * std::pow(p / tait.b + 1.0, 1.0 / tait.n);
+    }
+    const std::size_t kk = static_cast<std::size_t>(k);
+    alpha[kk] = a;
+    rho[kk] = r;
+    pres[kk] = p;
+    above += a * r * h;
+  }
+  fill_parts(
+      s,
+      [&](const Vec3& x) {
+        const std::size_t k =
+            static_cast<std::size_t>(std::min(nz - 1, static_cast<int>(x.z() / h)));
+        return std::vector<Part>{{alpha[k], alpha[k] > 0.0 ? rho[k] : 0.0, pres[k]},
+                                 {1.0 - alpha[k], 0.0, 0.0}};
+      },
+      [](const Vec3&) { return Vec3::Zero(); });
+  const double t_end = 2.0 * std::sqrt(height / g);
+  double v = 0.0;
+  Index worst = 0;
+  while (s.time() < t_end) {
+    s.advance(std::min(s.stable_step().dt, t_end - s.time()));
+    for (Index c = 0; c < s.grid().cells(); ++c)
+      if (s.velocity(c).norm() > v) {
+        v = s.velocity(c).norm();
+        worst = c;
+      }
+  }
+  std::printf(
+      "free-surface column, surface at %.2f cells, t = %.3f s: max |u| %.3e m/s in cell "
+      "%lld (bound %.3e)\n",
+      surface_cells, s.time(), v, static_cast<long long>(worst), 1e-3 * std::sqrt(g * height));
+  return v / std::sqrt(g * height);
+}
+
+TEST(EulerWaterAtRest, FreeSurfaceColumnStaysBelowTheBound) {
+  // VALIDATION.md, "Water at rest": a column with a free surface keeps max |u| below
+  // 1e-3 sqrt(g H) over at least 2 sqrt(H / g) (the reference is rest; the bound is the
+  // tolerance). Surface on a cell face and inside a cell (alpha 0.4 in the surface cell).
+  EXPECT_LE(free_surface_column_speed(32.0), 1e-3);
+  EXPECT_LE(free_surface_column_speed(32.4), 1e-3);
+}
+
 TEST(EulerLowMach, GreshoVortexInWaterKeepsKineticEnergyOnlyWithCorrection) {
   // Mach 0.01 in water, 32 x 32 cells, a quarter turn. Reference: the exact solution is
   // steady (kinetic energy constant). Tolerances, fixed before the runs: with Thornber's

@@ -17,53 +17,6 @@ namespace {
 
 using namespace euler_test;
 
-EulerMaterial air(double gamma = 1.4) {
-  StiffenedGasEos a;  // ideal gas as the stiffened gas with p_inf = 0 (same EOS family)
-  a.gamma = gamma;
-  return {"air", a, false};
-}
-
-EulerMaterial void_material() {
-  return {"void", VoidEos{}, false};
-}
-
-// One material's state in a region.
-struct Part {
-  double alpha = 0.0, density = 0.0, pressure = 0.0;
-};
-
-// Fills the state directly (as the case builder does): per material alpha, partial density and
-// the specific energy from (rho, p), one velocity, total energy; then refresh().
-void fill_parts(EulerSolver& s, const std::function<std::vector<Part>(const Vec3&)>& parts,
-                const std::function<Vec3(const Vec3&)>& velocity) {
-  EulerState& st = s.state();
-  const EulerGrid& g = s.grid();
-  for (int k = 0; k < g.n(2); ++k)
-    for (int j = 0; j < g.n(1); ++j)
-      for (int i = 0; i < g.n(0); ++i) {
-        const std::size_t c = static_cast<std::size_t>(g.cell(i, j, k));
-        const Vec3 x = g.centre(i, j, k);
-        const std::vector<Part> p = parts(x);
-        double rho = 0.0, rhoe = 0.0;
-        for (std::size_t m = 0; m < p.size(); ++m) {
-          MaterialFields& f = st.materials[m];
-          const EosModel& eos = s.materials()[m].eos;
-          f.alpha[c] = p[m].alpha;
-          f.partial_density[c] = p[m].alpha * p[m].density;
-          f.energy[c] = p[m].density > 0.0 && has_energy_rp(eos)
-                            ? energy_rp(eos, p[m].density, p[m].pressure)
-                            : 0.0;
-          rho += f.partial_density[c];
-          rhoe += f.partial_density[c] * f.energy[c];
-        }
-        const Vec3 u = velocity(x);
-        for (int a = 0; a < 3; ++a)
-          st.momentum[static_cast<std::size_t>(a)][c] = rho * u[a];
-        st.energy[c] = rhoe + 0.5 * rho * u.squaredNorm();
-      }
-  s.refresh();
-}
-
 double min_alpha(const EulerSolver& s) {
   double m = 1.0;
   for (const MaterialFields& f : s.state().materials)
@@ -83,7 +36,8 @@ TEST(EulerWaterAir, ShockTubeStarStateWithin2PercentOfExact) {
   // 1e4 pressure ratio at the interface undershoots below zero for a few steps.
   EulerMaterial water = stiffened_water();
   water.allow_tension = true;
-  EulerSolver s(tube_spec(0, n), {water, air()}, {});
+  const EulerOptions options;
+  EulerSolver s(tube_spec(0, n), {water, air()}, options);
   fill_parts(
       s,
       [](const Vec3& x) {
@@ -330,7 +284,8 @@ TEST(EulerVoid, CompressedWaterExpandsIntoVoidAtTheExactSurfaceVelocity) {
   const double p0 = 1e8, rho0 = 1050.0, gam = 4.4, pinf = 6e8, t_end = 200e-6;
   EulerMaterial water = stiffened_water(gam, pinf);
   std::get<StiffenedGasEos>(water.eos).p_min = 0.0;
-  EulerSolver s(tube_spec(0, n), {water, void_material()}, {});
+  const EulerOptions options;
+  EulerSolver s(tube_spec(0, n), {water, void_material()}, options);
   fill_parts(
       s,
       [&](const Vec3& x) {
