@@ -1,10 +1,16 @@
 #include "euler/fill.hpp"
 
+#include <embree3/rtcore.h>
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numbers>
+#include <stdexcept>
+#include <utility>
 
 namespace plunge {
 
@@ -178,43 +184,97 @@ double inside_fraction(const Region& r, const Box3& c, int depth) {
   return std::clamp(v / vol, 0.0, 1.0);
 }
 
-namespace {
-
-// Closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
-Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+TrianglePoint closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  using F = TriangleFeature;
   const Vec3 ab = b - a, ac = c - a, ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return a;
+  if (d1 <= 0.0 && d2 <= 0.0) return {a, F::kVertexA};
   const Vec3 bp = p - b;
   const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3) return b;
+  if (d3 >= 0.0 && d4 <= d3) return {b, F::kVertexB};
   const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + (d1 / (d1 - d3)) * ab;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return {a + (d1 / (d1 - d3)) * ab, F::kEdgeAB};
   const Vec3 cp = p - c;
   const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6) return c;
+  if (d6 >= 0.0 && d5 <= d6) return {c, F::kVertexC};
   const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + (d2 / (d2 - d6)) * ac;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return {a + (d2 / (d2 - d6)) * ac, F::kEdgeAC};
   const double va = d3 * d6 - d5 * d4;
   if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
-    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+    return {b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b), F::kEdgeBC};
   const double denom = 1.0 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
+  return {a + ab * (vb * denom) + ac * (vc * denom), F::kFace};
+}
+
+// One nearest-point search: the query point in double, the best squared distance so far, its
+// triangle and feature, and the slack added to Embree's float search radius (the query point
+// is rounded to float there).
+struct ClosedSurface::Query {
+  const ClosedSurface* surface;
+  Vec3 p;
+  double d2 = std::numeric_limits<double>::infinity();
+  Vec3 nearest = Vec3::Zero();
+  std::size_t triangle = 0;
+  TriangleFeature feature = TriangleFeature::kFace;
+  double slack = 0.0;
+
+  static bool visit(RTCPointQueryFunctionArguments* args) {
+    Query& q = *static_cast<Query*>(args->userPtr);
+    const ClosedSurface& s = *q.surface;
+    const std::size_t t = args->primID;
+    const TrianglePoint tp = closest_on_triangle(q.p, s.a_[t], s.b_[t], s.c_[t]);
+    const double e2 = (tp.point - q.p).squaredNorm();
+    if (!(e2 < q.d2)) return false;
+    q.d2 = e2;
+    q.nearest = tp.point;
+    q.triangle = t;
+    q.feature = tp.feature;
+    args->query->radius = static_cast<float>(std::sqrt(e2) + q.slack);
+    return true;
+  }
+};
+
+namespace {
+
+// The float bounds of a triangle, rounded outward so that they hold the double triangle.
+void triangle_bounds(const RTCBoundsFunctionArguments* args) {
+  const auto* corners = static_cast<const std::vector<Vec3>* const*>(args->geometryUserPtr);
+  const std::size_t t = args->primID;
+  const Vec3 &a = (*corners[0])[t], &b = (*corners[1])[t], &c = (*corners[2])[t];
+  const Vec3 lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
+  auto down = [](double v) {
+    return std::nextafter(static_cast<float>(v), -std::numeric_limits<float>::infinity());
+  };
+  auto up = [](double v) {
+    return std::nextafter(static_cast<float>(v), std::numeric_limits<float>::infinity());
+  };
+  RTCBounds& o = *args->bounds_o;
+  o.lower_x = down(lo.x());
+  o.lower_y = down(lo.y());
+  o.lower_z = down(lo.z());
+  o.upper_x = up(hi.x());
+  o.upper_y = up(hi.y());
+  o.upper_z = up(hi.z());
+}
+
+[[noreturn]] void embree_failed(RTCDevice device, const char* what) {
+  throw std::runtime_error(fmt::format("Embree: {} failed (error {})", what,
+                                       static_cast<int>(rtcGetDeviceError(device))));
 }
 
 }  // namespace
 
 ClosedSurface::ClosedSurface(const Vec3Array& x, const std::vector<Face>& faces) {
   auto node = [&](Index n) { return Vec3(x.col(n)); };
+  std::vector<std::array<Index, 3>> tri;
   for (const Face& f : faces) {
-    a_.push_back(node(f[0]));
-    b_.push_back(node(f[1]));
-    c_.push_back(node(f[2]));
-    if (f[3] >= 0) {
-      a_.push_back(node(f[0]));
-      b_.push_back(node(f[2]));
-      c_.push_back(node(f[3]));
-    }
+    tri.push_back({f[0], f[1], f[2]});
+    if (f[3] >= 0) tri.push_back({f[0], f[2], f[3]});
+  }
+  for (const auto& t : tri) {
+    a_.push_back(node(t[0]));
+    b_.push_back(node(t[1]));
+    c_.push_back(node(t[2]));
   }
   bounds_ = {Vec3::Constant(std::numeric_limits<double>::infinity()),
              Vec3::Constant(-std::numeric_limits<double>::infinity())};
@@ -223,30 +283,119 @@ ClosedSurface::ClosedSurface(const Vec3Array& x, const std::vector<Face>& faces)
       bounds_.min = bounds_.min.cwiseMin(*v);
       bounds_.max = bounds_.max.cwiseMax(*v);
     }
+
+  // Pseudo-normals: a face's unit normal; an edge's, the sum of its two faces' normals; a
+  // vertex's, its faces' normals weighted by the face angles at it.
+  const std::size_t nt = tri.size();
+  std::vector<Vec3> face(nt);
+  std::map<Index, Vec3> vertex;
+  std::map<std::pair<Index, Index>, std::pair<Vec3, int>> edge;
+  auto key = [](Index u, Index v) { return std::make_pair(std::min(u, v), std::max(u, v)); };
+  for (std::size_t t = 0; t < nt; ++t) {
+    const Vec3 n = (b_[t] - a_[t]).cross(c_[t] - a_[t]);
+    face[t] = n.norm() > 0.0 ? Vec3(n.normalized()) : Vec3::Zero();
+    const Vec3 p[3] = {a_[t], b_[t], c_[t]};
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 u = p[(k + 1) % 3] - p[k], v = p[(k + 2) % 3] - p[k];
+      const double angle = std::atan2(u.cross(v).norm(), u.dot(v));
+      auto [it, fresh] = vertex.try_emplace(tri[t][static_cast<std::size_t>(k)], Vec3::Zero());
+      it->second += angle * face[t];
+      auto& e = edge.try_emplace(key(tri[t][static_cast<std::size_t>(k)],
+                                     tri[t][static_cast<std::size_t>((k + 1) % 3)]),
+                                 Vec3::Zero(), 0)
+                    .first->second;
+      e.first += face[t];
+      ++e.second;
+    }
+  }
+  for (const auto& [nodes, e] : edge)
+    if (e.second != 2)
+      throw std::invalid_argument(
+          fmt::format("the surface is not closed: edge of nodes {} and {} lies in {} face(s) (a "
+                      "closed surface has every edge in exactly two)",
+                      nodes.first + 1, nodes.second + 1, e.second));
+  normal_.resize(nt);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const auto& v = tri[t];
+    normal_[t] = {face[t],
+                  edge.at(key(v[0], v[1])).first,
+                  edge.at(key(v[0], v[2])).first,
+                  edge.at(key(v[1], v[2])).first,
+                  vertex.at(v[0]),
+                  vertex.at(v[1]),
+                  vertex.at(v[2])};
+  }
+
+  // The hierarchy: a user geometry of the triangles (bounds rounded outward), one build thread
+  // so that the tree, and with it every result, is the same on every run.
+  RTCDevice device = rtcNewDevice("threads=1");
+  if (!device) throw std::runtime_error("Embree: rtcNewDevice failed");
+  device_ = device;
+  RTCScene scene = rtcNewScene(device);
+  if (!scene) embree_failed(device, "rtcNewScene");
+  scene_ = scene;
+  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+  if (!geometry) embree_failed(device, "rtcNewGeometry");
+  rtcSetGeometryUserPrimitiveCount(geometry, static_cast<unsigned>(nt));
+  corners_ = {&a_, &b_, &c_};
+  rtcSetGeometryUserData(geometry, corners_.data());
+  rtcSetGeometryBoundsFunction(geometry, triangle_bounds, nullptr);
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(scene, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(scene);
+  if (rtcGetDeviceError(device) != RTC_ERROR_NONE) embree_failed(device, "the scene build");
+}
+
+ClosedSurface::~ClosedSurface() {
+  if (scene_) rtcReleaseScene(static_cast<RTCScene>(scene_));
+  if (device_) rtcReleaseDevice(static_cast<RTCDevice>(device_));
 }
 
 double ClosedSurface::signed_distance(const Vec3& p, Vec3* gradient) const {
-  double d2 = std::numeric_limits<double>::infinity();
-  double solid = 0.0;
-  Vec3 nearest = p;
-  for (std::size_t t = 0; t < a_.size(); ++t) {
-    const Vec3 q = closest_on_triangle(p, a_[t], b_[t], c_[t]);
-    const double e2 = (q - p).squaredNorm();
-    if (e2 < d2) {
-      d2 = e2;
-      nearest = q;
-    }
-    // Solid angle of the triangle seen from p: tan(omega / 2) = a . (b x c) / (|a||b||c| +
-    // (a . b)|c| + (a . c)|b| + (b . c)|a|) with a, b, c relative to p.
-    const Vec3 a = a_[t] - p, b = b_[t] - p, c = c_[t] - p;
-    const double la = a.norm(), lb = b.norm(), lc = c.norm();
-    solid += 2.0 * std::atan2(a.dot(b.cross(c)),
-                              la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la);
+  Query q{this, p};
+  // Embree searches about the float point within a float radius: the slack covers both
+  // roundings, so that no triangle nearer than the best in double is culled.
+  q.slack = 4.0 * static_cast<double>(std::numeric_limits<float>::epsilon()) *
+            (p.cwiseAbs().maxCoeff() +
+             bounds_.min.cwiseAbs().cwiseMax(bounds_.max.cwiseAbs()).maxCoeff());
+  RTCPointQuery query;
+  query.x = static_cast<float>(p.x());
+  query.y = static_cast<float>(p.y());
+  query.z = static_cast<float>(p.z());
+  query.time = 0.0f;
+  query.radius = std::numeric_limits<float>::infinity();
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(static_cast<RTCScene>(scene_), &query, &context, &Query::visit, &q);
+  const double d = std::sqrt(q.d2);
+  const std::array<Vec3, 7>& n = normal_[q.triangle];
+  Vec3 pseudo = n[0];
+  switch (q.feature) {
+    case TriangleFeature::kEdgeAB:
+      pseudo = n[1];
+      break;
+    case TriangleFeature::kEdgeAC:
+      pseudo = n[2];
+      break;
+    case TriangleFeature::kEdgeBC:
+      pseudo = n[3];
+      break;
+    case TriangleFeature::kVertexA:
+      pseudo = n[4];
+      break;
+    case TriangleFeature::kVertexB:
+      pseudo = n[5];
+      break;
+    case TriangleFeature::kVertexC:
+      pseudo = n[6];
+      break;
+    case TriangleFeature::kFace:
+      break;
   }
-  const double d = std::sqrt(d2);
-  const bool inside = solid > 2.0 * std::numbers::pi;  // winding number above 1/2
+  const bool inside = (p - q.nearest).dot(pseudo) < 0.0;
   if (gradient)
-    *gradient = d > 0.0 ? Vec3((inside ? -1.0 : 1.0) * (p - nearest) / d) : Vec3::Zero();
+    *gradient = d > 0.0 ? Vec3((inside ? -1.0 : 1.0) * (p - q.nearest) / d) : Vec3::Zero();
   return inside ? -d : d;
 }
 

@@ -13,6 +13,7 @@
 //   default depth 4 and R = 8 cells: 3e-5); a finite cylinder of length L adds the kinks of its
 //   cap edges, within (d / R)^2 + 4 d^2 / (R L); a closed polyhedral surface is exact on its
 //   flat faces and errs at its edges and corners like the cylinder's caps.
+#include <array>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -34,23 +35,50 @@ struct Box3 {
 // box when 0 <= d, else nothing).
 double clipped_volume(const Box3& b, const Vec3& n, double d);
 
-// A closed surface mesh (faces outward, watertight) as a region: the signed distance is the
-// distance to the nearest triangle (quads split along their first diagonal), negative where
-// the generalised winding number (the solid angle of the faces over 4 pi, Van Oosterom &
-// Strackee 1983) is above 1/2. Brute force over the triangles, O(triangles) per query, with
-// the bounding box skipping the cells away from the surface; data computed once.
+// Closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5) and the
+// feature it lies on.
+enum class TriangleFeature { kVertexA, kVertexB, kVertexC, kEdgeAB, kEdgeAC, kEdgeBC, kFace };
+struct TrianglePoint {
+  Vec3 point;
+  TriangleFeature feature;
+};
+TrianglePoint closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
+
+// A closed surface mesh (faces outward, watertight: every edge in exactly two faces) as a
+// region. The signed distance is the distance to the nearest triangle (quads split along their
+// first diagonal), found by an Embree point query over a bounding-volume hierarchy of the
+// triangles (O(log triangles) per query; the bounds are rounded outward to float, the distances
+// computed in double), and its sign is that of (p - nearest) . n with n the angle-weighted
+// pseudo-normal of the nearest feature (face, edge or vertex; Baerentzen & Aanaes 2005, IEEE
+// TVCG 11:243), which is exact for a watertight surface. Data computed once; queries are
+// thread-safe.
 class ClosedSurface {
  public:
+  // Throws std::invalid_argument naming an edge that is not shared by exactly two faces.
   ClosedSurface(const Vec3Array& x, const std::vector<Face>& faces);
+  ~ClosedSurface();
+  ClosedSurface(const ClosedSurface&) = delete;
+  ClosedSurface& operator=(const ClosedSurface&) = delete;
   // With `gradient`: the unit gradient of the distance there, (p - nearest point) / distance
   // with the sign of the distance (the tangent plane of the leaves, without more queries).
   double signed_distance(const Vec3& p, Vec3* gradient = nullptr) const;
   const Box3& bounds() const { return bounds_; }
   std::size_t triangles() const { return a_.size(); }
+  // Triangle t's corners (for brute-force checks).
+  const Vec3& corner(std::size_t t, int k) const {
+    return k == 0 ? a_[t] : (k == 1 ? b_[t] : c_[t]);
+  }
+
+  struct Query;  // one nearest-point search (fill.cpp)
 
  private:
   std::vector<Vec3> a_, b_, c_;
+  // Pseudo-normals per triangle: of its face, its edges ab, ac, bc, and its corners a, b, c.
+  std::vector<std::array<Vec3, 7>> normal_;
   Box3 bounds_;
+  std::array<const std::vector<Vec3>*, 3> corners_{};  // a_, b_, c_ for the bounds callback
+  void* device_ = nullptr;                             // RTCDevice
+  void* scene_ = nullptr;                              // RTCScene
 };
 
 enum class RegionType { kBox, kHalfSpace, kSphere, kCylinder, kSurface };

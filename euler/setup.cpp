@@ -231,7 +231,11 @@ Region read_region(const Config& node, const MeshData* mesh) {
           "surface '{}' encloses volume {:.6e}: a fill needs a closed surface with its faces "
           "pointing outward",
           name, v));
-    r.surface = std::make_shared<const ClosedSurface>(mesh->x, it->second);
+    try {
+      r.surface = std::make_shared<const ClosedSurface>(mesh->x, it->second);
+    } catch (const std::invalid_argument& e) {
+      s.at("surface").fail(fmt::format("surface '{}': {}", name, e.what()));
+    }
   } else {
     r.type = RegionType::kCylinder;
     r.centre = s.vec3("centre");

@@ -3,7 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "core/mesh_generators.hpp"
 #include "euler/fill.hpp"
@@ -130,10 +135,10 @@ TEST(EulerFill, SlabCellsKeepTheirInPlaneResolution) {
 
 TEST(EulerFill, ClosedSurfaceFillsItsEnclosedVolume) {
   // A cube-sphere surface (8 x 8 quads per cube face, radius 0.8 = 4.8 cells of 1/6): inside
-  // and outside by the winding number, distance to the facets, and the filled volume at depth 3
-  // against the polyhedron's own enclosed volume (divergence theorem, core/mesh.hpp) within the
-  // smooth bound of fill.hpp, d = cell / 8 (the facets meet at dihedral angles of about 10
-  // degrees: their kinks add little). Brute-force distances: kept small for a unit test.
+  // and outside, distance to the facets, and the filled volume at depth 3 against the
+  // polyhedron's own enclosed volume (divergence theorem, core/mesh.hpp) within the smooth bound
+  // of fill.hpp, d = cell / 8 (the facets meet at dihedral angles of about 10 degrees: their
+  // kinks add little).
   const MeshData m = sphere_surface(Vec3(0.0137, -0.021, 0.009), 0.8, 8, "", "ball");
   Region r;
   r.type = RegionType::kSurface;
@@ -144,6 +149,75 @@ TEST(EulerFill, ClosedSurfaceFillsItsEnclosedVolume) {
   const double exact = enclosed_volume(m.x, m.surfaces.at("ball"));
   const double err = std::abs(grid_volume(r, -1.0, 1.0, 12, 3) - exact) / exact;
   EXPECT_LT(err, smooth_bound(2.0 / 12 / 8, 0.8));
+}
+
+// Brute force over the triangles: the nearest distance, and inside where the generalised
+// winding number (solid angle over 4 pi; Van Oosterom & Strackee 1983) is above 1/2.
+double brute_signed_distance(const ClosedSurface& s, const Vec3& p) {
+  double d2 = std::numeric_limits<double>::infinity(), solid = 0.0;
+  for (std::size_t t = 0; t < s.triangles(); ++t) {
+    const Vec3 &ta = s.corner(t, 0), &tb = s.corner(t, 1), &tc = s.corner(t, 2);
+    d2 = std::min(d2, (closest_on_triangle(p, ta, tb, tc).point - p).squaredNorm());
+    const Vec3 a = ta - p, b = tb - p, c = tc - p;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    solid += 2.0 * std::atan2(a.dot(b.cross(c)),
+                              la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la);
+  }
+  return solid > 2.0 * std::numbers::pi ? -std::sqrt(d2) : std::sqrt(d2);
+}
+
+TEST(EulerFill, ClosedSurfaceQueryMatchesBruteForce) {
+  // The Embree point query and the pseudo-normal sign (fill.hpp) against the brute-force
+  // nearest distance and winding number, at random points and at points near the edges and
+  // corners of a box (where a face normal alone would give the wrong side) and of a cube-sphere.
+  // Reference: brute force; tolerance: the same distance to the last bit (both take the
+  // minimum of the same double distances), the same side everywhere.
+  const MeshData box = box_surface(Vec3(-0.3, -0.2, -0.1), Vec3(0.5, 0.4, 0.3), {4, 3, 2}, "", "s");
+  const MeshData ball = sphere_surface(Vec3(0.1, 0.05, -0.02), 0.6, 6, "", "s");
+  std::mt19937 rng(7);
+  for (const MeshData* m : {&box, &ball}) {
+    const ClosedSurface s(m->x, m->surfaces.at("s"));
+    const Box3& b = s.bounds();
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int mismatched = 0, inside = 0, n = 0;
+    auto check = [&](const Vec3& p) {
+      const double e = s.signed_distance(p), ref = brute_signed_distance(s, p);
+      if (e != ref && mismatched++ < 5)
+        std::printf("  differs at (%.6f %.6f %.6f): query %.17g brute force %.17g\n", p.x(), p.y(),
+                    p.z(), e, ref);
+      inside += e < 0.0 ? 1 : 0;
+      ++n;
+    };
+    for (int i = 0; i < 2000; ++i) {  // the bounds widened by 30 % each way
+      const Vec3 w(u(rng), u(rng), u(rng));
+      check(b.min + (1.6 * w.array() - 0.3).matrix().cwiseProduct(b.max - b.min));
+    }
+    for (Index v = 0; v < m->x.cols(); ++v)  // about every node, within 1 % of the size
+      for (int k = 0; k < 4; ++k) {
+        const Vec3 w(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
+        check(Vec3(m->x.col(v)) + 0.02 * (b.max - b.min).norm() * w);
+      }
+    std::printf(
+        "closed surface of %zu triangles: %d points (%d inside), %d differ from brute "
+        "force\n",
+        s.triangles(), n, inside, mismatched);
+    EXPECT_EQ(mismatched, 0);
+    EXPECT_GT(inside, n / 10);
+  }
+}
+
+TEST(EulerFill, OpenSurfaceIsRefusedNamingAnEdge) {
+  // The pseudo-normal sign needs every edge in two faces: a box with one face removed is
+  // refused, naming an edge of the hole (1-based node numbers).
+  MeshData m = box_surface(Vec3::Zero(), Vec3::Ones(), {1, 1, 1}, "", "s");
+  std::vector<Face> faces = m.surfaces.at("s");
+  faces.pop_back();
+  try {
+    const ClosedSurface s(m.x, faces);
+    FAIL() << "an open surface was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("lies in 1 face(s)"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
