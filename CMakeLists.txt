@@ -41,7 +41,10 @@ if(PLUNGE_WERROR)
   target_compile_options(plunge_flags INTERFACE -Werror)
 endif()
 if(PLUNGE_NATIVE)
-  target_compile_options(plunge_flags INTERFACE -march=native)
+  # GCC 12 flags the deliberately undefined registers of its own AVX-512 intrinsics
+  # (_mm256_undefined_pd, reached through Eigen) as maybe-uninitialized (GCC bug 105593): kept
+  # as a warning, not an error, so the tests build under -march=native too.
+  target_compile_options(plunge_flags INTERFACE -march=native -Wno-error=maybe-uninitialized)
 endif()
 target_include_directories(plunge_flags INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(plunge_flags INTERFACE OpenMP::OpenMP_CXX)
