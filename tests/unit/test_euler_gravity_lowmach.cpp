@@ -167,9 +167,10 @@ double gresho_kinetic_ratio(bool low_mach, double mach, int n, double turns) {
 }
 
 // A water column with a free surface: water (Tait, c0 = 25 m/s as in cases/dam-break) in the
-// lower H of a closed box, void above, on the multi-material path. `surface_cells` places the
-// surface in cell units (a fraction puts it inside a cell). Returns max |u| over 2 sqrt(H / g).
-double free_surface_column_speed(double surface_cells) {
+// lower H of a closed box, void above, on the multi-material path, the column along `axis`
+// (gravity along -axis). `surface_cells` places the surface in cell units (a fraction puts it
+// inside a cell). Returns max |u| over 2 sqrt(H / g) in units of sqrt(g H).
+double free_surface_column_speed(double surface_cells, int axis = 2) {
   const double g = 9.80665, h = 0.1 / 32.0;
   const double height = surface_cells * h;
   TaitEos tait;
@@ -179,15 +180,18 @@ double free_surface_column_speed(double surface_cells) {
   tait.p_min = 0.0;
   EulerGridSpec grid;
   grid.min = Vec3::Zero();
-  grid.cells = {1, 1, 40};  // a column of one cell across: walls on the sides
-  grid.max = Vec3(h, h, 40 * h);
+  grid.cells = {1, 1, 1};  // a column of one cell across: walls on the sides
+  grid.cells[static_cast<std::size_t>(axis)] = 40;
+  grid.max = Vec3::Constant(h);
+  grid.max[axis] = 40 * h;
   EulerOptions o;
-  o.gravity = Vec3(0, 0, -g);
+  o.gravity = Vec3::Zero();
+  o.gravity[axis] = -g;
   const std::vector<EulerMaterial> materials{{"water", tait, false}, void_material()};
   EulerSolver s(grid, materials, o);
   // Column from the top as euler/setup.cpp fills it: p at a centre is g times the mass per
   // area above it, the cell's own taken as spread evenly over it.
-  const int nz = grid.cells[2];
+  const int nz = grid.cells[static_cast<std::size_t>(axis)];
   std::vector<double> alpha(static_cast<std::size_t>(nz)), rho(alpha.size()), pres(alpha.size());
   double above = 0.0;
   for (int k = nz - 1; k >= 0; --k) {
@@ -207,7 +211,7 @@ double free_surface_column_speed(double surface_cells) {
       s,
       [&](const Vec3& x) {
         const std::size_t k =
-            static_cast<std::size_t>(std::min(nz - 1, static_cast<int>(x.z() / h)));
+            static_cast<std::size_t>(std::min(nz - 1, static_cast<int>(x[axis] / h)));
         return std::vector<Part>{{alpha[k], alpha[k] > 0.0 ? rho[k] : 0.0, pres[k]},
                                  {1.0 - alpha[k], 0.0, 0.0}};
       },
@@ -224,18 +228,25 @@ double free_surface_column_speed(double surface_cells) {
       }
   }
   std::printf(
-      "free-surface column, surface at %.2f cells, t = %.3f s: max |u| %.3e m/s in cell "
-      "%lld (bound %.3e)\n",
-      surface_cells, s.time(), v, static_cast<long long>(worst), 1e-3 * std::sqrt(g * height));
+      "free-surface column along axis %d, surface at %.2f cells, t = %.3f s: max |u| %.3e m/s in "
+      "cell %lld (bound %.3e)\n",
+      axis, surface_cells, s.time(), v, static_cast<long long>(worst),
+      1e-3 * std::sqrt(g * height));
   return v / std::sqrt(g * height);
 }
 
 TEST(EulerWaterAtRest, FreeSurfaceColumnStaysBelowTheBound) {
   // VALIDATION.md, "Water at rest": a column with a free surface keeps max |u| below
   // 1e-3 sqrt(g H) over at least 2 sqrt(H / g) (the reference is rest; the bound is the
-  // tolerance). Surface on a cell face and inside a cell (alpha 0.4 in the surface cell).
-  EXPECT_LE(free_surface_column_speed(32.0), 1e-3);
-  EXPECT_LE(free_surface_column_speed(32.4), 1e-3);
+  // tolerance). Surface on a cell face and inside a cell (alpha 0.4 in the surface cell), and
+  // the column along each axis (the rows of the sweep run along x: gravity along x takes the
+  // per-cell path of the reconstruction, along y and z the per-row one). On a face the column
+  // rests to round-off; a mixed surface cell is closed at p = 0 (mixture.hpp), so its weight is
+  // carried one face lower and it rings below the bound.
+  for (int axis = 0; axis < 3; ++axis) {
+    EXPECT_LE(free_surface_column_speed(32.0, axis), 1e-12) << "axis " << axis;
+    EXPECT_LE(free_surface_column_speed(32.4, axis), 1e-3) << "axis " << axis;
+  }
 }
 
 TEST(EulerLowMach, GreshoVortexInWaterKeepsKineticEnergyOnlyWithCorrection) {
