@@ -9,19 +9,19 @@ namespace plunge::shell_detail {
 struct V3 {
   double x, y, z;
 };
-inline V3 operator-(const V3& a, const V3& b) {
+[[gnu::always_inline]] inline V3 operator-(const V3& a, const V3& b) {
   return {a.x - b.x, a.y - b.y, a.z - b.z};
 }
-inline V3 operator+(const V3& a, const V3& b) {
+[[gnu::always_inline]] inline V3 operator+(const V3& a, const V3& b) {
   return {a.x + b.x, a.y + b.y, a.z + b.z};
 }
-inline V3 operator*(double s, const V3& a) {
+[[gnu::always_inline]] inline V3 operator*(double s, const V3& a) {
   return {s * a.x, s * a.y, s * a.z};
 }
-inline double dot(const V3& a, const V3& b) {
+[[gnu::always_inline]] inline double dot(const V3& a, const V3& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;
 }
-inline V3 cross(const V3& a, const V3& b) {
+[[gnu::always_inline]] inline V3 cross(const V3& a, const V3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
@@ -33,16 +33,17 @@ struct Frame {
 // Quadrilateral: normal from the cross product of the diagonals, e1 along the bisector of
 // the diagonals (d1 / |d1| - d2 / |d2|): both diagonals are normal to e3, so e1 is in the
 // plane, and the frame does not depend on which node is first.
-inline bool quad_frame(const V3 x[4], Frame& f) {
+// Without a branch (the batched kernel computes it in SIMD lanes): a degenerate element
+// gets a frame of infinities or NaNs, and false.
+[[gnu::always_inline]] inline bool quad_frame(const V3 x[4], Frame& f) {
   const V3 d1 = x[2] - x[0], d2 = x[3] - x[1];
   const V3 n = cross(d1, d2);
   const double nn = std::sqrt(dot(n, n)), l1 = std::sqrt(dot(d1, d1)), l2 = std::sqrt(dot(d2, d2));
-  if (!(nn > 0.0) || !(l1 > 0.0) || !(l2 > 0.0)) return false;
   f.e3 = (1.0 / nn) * n;
   const V3 b = (1.0 / l1) * d1 - (1.0 / l2) * d2;
   f.e1 = (1.0 / std::sqrt(dot(b, b))) * b;
   f.e2 = cross(f.e3, f.e1);
-  return true;
+  return (nn > 0.0) & (l1 > 0.0) & (l2 > 0.0);
 }
 
 // Triangle: e1 along side 1-2, e3 the normal.
@@ -57,14 +58,15 @@ inline bool tri_frame(const V3 x[3], Frame& f) {
   return true;
 }
 
-inline V3 to_local(const Frame& f, const V3& a) {
+[[gnu::always_inline]] inline V3 to_local(const Frame& f, const V3& a) {
   return {dot(f.e1, a), dot(f.e2, a), dot(f.e3, a)};
 }
 
 // One-point derivatives of the bilinear quad at its centre in local coordinates
 // (Belytschko-Lin-Tsay): B1 = dN/dx, B2 = dN/dy; exact mean gradient of linear fields on
 // any quad. Returns the area.
-inline double quad_b(const double x[4], const double y[4], double b1[4], double b2[4]) {
+[[gnu::always_inline]] inline double quad_b(const double x[4], const double y[4], double b1[4],
+                                            double b2[4]) {
   const double area = 0.5 * ((x[2] - x[0]) * (y[3] - y[1]) + (x[1] - x[3]) * (y[2] - y[0]));
   const double s = 0.5 / area;
   b1[0] = s * (y[1] - y[3]);
@@ -83,11 +85,11 @@ inline double quad_b(const double x[4], const double y[4], double b1[4], double 
 // 2 kappa_xy += Bc2 . vx + Bc1 . vy, with Bc = 2 z_gamma / A^2 times the coordinate
 // differences below; z_gamma = h . z / 4 is the warp of the nodes off the local plane (for
 // the diagonal frame z = z_gamma h exactly, h = (1, -1, 1, -1)).
-inline double quad_warp(const double z[4]) {
+[[gnu::always_inline]] inline double quad_warp(const double z[4]) {
   return 0.25 * (z[0] - z[1] + z[2] - z[3]);
 }
-inline void quad_bc(const double x[4], const double y[4], double area, double zg, double c1[4],
-                    double c2[4]) {
+[[gnu::always_inline]] inline void quad_bc(const double x[4], const double y[4], double area,
+                                           double zg, double c1[4], double c2[4]) {
   const double s = 2.0 * zg / (area * area);
   c1[0] = s * (x[0] - x[2]);
   c1[1] = s * (x[3] - x[1]);
@@ -159,7 +161,7 @@ inline void tri_shear_rates(const TriShear& s, const double vz[3], const double 
 // In-plane rotation of a local tensor (Voigt xx, yy, zz, xy, yz, zx) by the angle with
 // cosine c and sine s about the normal: sigma <- R sigma R^T; the transverse shear
 // (zx, yz) turns as a vector.
-inline void rotate_in_plane(double* t, double c, double s) {
+[[gnu::always_inline]] inline void rotate_in_plane(double* t, double c, double s) {
   const double xx = t[0], yy = t[1], xy = t[3], zx = t[5], yz = t[4];
   const double cc = c * c, ss = s * s, cs = c * s;
   t[0] = cc * xx + ss * yy - 2.0 * cs * xy;

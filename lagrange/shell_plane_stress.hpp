@@ -141,66 +141,101 @@ struct PlaneStressJ2 {
   // History: [0] equivalent plastic strain, [1..6] back stress alpha (as ElasticPlastic);
   // isotropic hardening keeps no back stress, so its points store the plastic strain only.
   int history_size() const { return kinematic ? 7 : 1; }
-  // The constants are copied to locals and the state written once at the end: stores
-  // through s and h could alias the members and would force their reloads.
-  void update(double* s, double* h, double de[6], double /*dt*/) const {
-    const double mu2 = 2.0 * mu, lam = lambda, Y = yield + beta_h * h[0];
-    // Elastic trial with the elastic thickness strain (sigma_zz = 0 to round-off).
-    const double x = -(s[2] + lam * (de[0] + de[1])) / modulus;
-    const double ltr = lam * (de[0] + de[1] + x);
-    const double txx = s[0] + (ltr + mu2 * de[0]), tyy = s[1] + (ltr + mu2 * de[1]);
-    const double tzz = s[2] + (ltr + mu2 * x), txy = s[3] + mu2 * de[3];
-    const double tyz = s[4] + mu2 * de[4], tzx = s[5] + mu2 * de[5];
 
-    double bxx = 0.0, byy = 0.0, bxy = 0.0, byz = 0.0, bzx = 0.0;
-    if (kinematic) {
-      bxx = h[1] - h[3];
-      byy = h[2] - h[3];
-      bxy = h[4];
-      byz = h[5];
-      bzx = h[6];
+  // The update in parts (the batched shell kernel runs each part for a batch of elements):
+  // elastic trial, Newton start and steps on the multiplier g, and the return. The trial's
+  // values are locals of the caller: stores through s and h could alias the members and
+  // would force their reloads.
+  struct Trial {
+    double x;                             // elastic thickness strain increment
+    double txx, tyy, tzz, txy, tyz, tzx;  // trial stress
+    double bxx, byy, bxy, byz, bzx;       // plane-stress image of the back stress
+    double P, D, exy, eyz, ezx;           // relative stress: sum, difference, shears
+    double cp, cd, eq2, Y;                // P and D parts of sigma_eq^2, yield stress
+  };
+  // Elastic trial with the elastic thickness strain (sigma_zz = 0 to round-off); returns
+  // true for an elastic step. Kinematic: whether there is a back stress (a parameter, so
+  // that the lanes of the batched kernel need not branch on it).
+  bool trial(const double* s, const double* h, const double de[6], Trial& t) const {
+    return kinematic ? trial<true>(s, h, de, t) : trial<false>(s, h, de, t);
+  }
+  template <bool Kinematic>
+  bool trial(const double* s, const double* h, const double de[6], Trial& t) const {
+    const double mu2 = 2.0 * mu, lam = lambda;
+    t.Y = yield + beta_h * h[0];
+    t.x = -(s[2] + lam * (de[0] + de[1])) / modulus;
+    const double ltr = lam * (de[0] + de[1] + t.x);
+    t.txx = s[0] + (ltr + mu2 * de[0]);
+    t.tyy = s[1] + (ltr + mu2 * de[1]);
+    t.tzz = s[2] + (ltr + mu2 * t.x);
+    t.txy = s[3] + mu2 * de[3];
+    t.tyz = s[4] + mu2 * de[4];
+    t.tzx = s[5] + mu2 * de[5];
+    t.bxx = t.byy = t.bxy = t.byz = t.bzx = 0.0;
+    if constexpr (Kinematic) {
+      t.bxx = h[1] - h[3];
+      t.byy = h[2] - h[3];
+      t.bxy = h[4];
+      t.byz = h[5];
+      t.bzx = h[6];
     }
-    const double exx = txx - bxx, eyy = tyy - byy;
-    const double exy = txy - bxy, eyz = tyz - byz, ezx = tzx - bzx;
-    const double P = exx + eyy, D = exx - eyy;
-    const double cp = 0.25 * P * P;
-    const double cd = 0.75 * D * D + 3.0 * (exy * exy + eyz * eyz + ezx * ezx);
-    const double eq2 = cp + cd;
-    if (eq2 <= Y * Y) {
-      s[0] = txx;
-      s[1] = tyy;
-      s[2] = tzz;
-      s[3] = txy;
-      s[4] = tyz;
-      s[5] = tzx;
-      de[2] = x;
-      return;
-    }
-
+    const double exx = t.txx - t.bxx, eyy = t.tyy - t.byy;
+    t.exy = t.txy - t.bxy;
+    t.eyz = t.tyz - t.byz;
+    t.ezx = t.tzx - t.bzx;
+    t.P = exx + eyy;
+    t.D = exx - eyy;
+    t.cp = 0.25 * t.P * t.P;
+    t.cd = 0.75 * t.D * t.D + 3.0 * (t.exy * t.exy + t.eyz * t.eyz + t.ezx * t.ezx);
+    t.eq2 = t.cp + t.cd;
+    return t.eq2 <= t.Y * t.Y;
+  }
+  // Newton's start g and the lower bound `low` of the multiplier.
+  void start(const Trial& t, double& g, double& low) const {
+    const double eq = std::sqrt(t.eq2);
+    low = (eq - t.Y) / (k * eq + b * t.Y);
+    g = (eq - t.Y) / (k * eq + (a * t.cp + b * t.cd) / t.eq2 * t.Y);
+  }
+  // One Newton step on g from the trial's cp, cd and Y; returns false once converged.
+  bool newton(double cp, double cd, double Y, double low, double& g) const {
     const double A = a, B = b, K = k;
-    const double eq = std::sqrt(eq2);
-    const double low = (eq - Y) / (K * eq + B * Y);
-    double g = (eq - Y) / (K * eq + (A * cp + B * cd) / eq2 * Y);
-    for (int it = 0; it < kNewtonLimit; ++it) {
-      const double fp = 1.0 / (1.0 + A * g), fd = 1.0 / (1.0 + B * g);
-      const double sp = cp * fp * fp, sd = cd * fd * fd;
-      const double se2 = sp + sd, se = std::sqrt(se2);
-      // F / F' with F' = sigma_eq' (1 - k g) - k sigma_eq, sigma_eq sigma_eq' = -(A sp fp +
-      // B sd fd), both taken times sigma_eq (one division less).
-      const double step =
-          (se * (1.0 - K * g) - Y) * se / (-(A * sp * fp + B * sd * fd) * (1.0 - K * g) - K * se2);
-      g = std::max(g - step, low);
-      if (!(std::abs(step) > kMultiplierTolerance * g)) break;
-    }
-
     const double fp = 1.0 / (1.0 + A * g), fd = 1.0 / (1.0 + B * g);
-    const double Pn = P * fp, Dn = D * fd;
+    const double sp = cp * fp * fp, sd = cd * fd * fd;
+    const double se2 = sp + sd, se = std::sqrt(se2);
+    // F / F' with F' = sigma_eq' (1 - k g) - k sigma_eq, sigma_eq sigma_eq' = -(A sp fp +
+    // B sd fd), both taken times sigma_eq (one division less).
+    const double step =
+        (se * (1.0 - K * g) - Y) * se / (-(A * sp * fp + B * sd * fd) * (1.0 - K * g) - K * se2);
+    g = std::max(g - step, low);
+    return std::abs(step) > kMultiplierTolerance * g;
+  }
+  // The elastic step's stress (t the trial of an elastic step).
+  static void keep_trial(const Trial& t, double* s, double de[6]) {
+    s[0] = t.txx;
+    s[1] = t.tyy;
+    s[2] = t.tzz;
+    s[3] = t.txy;
+    s[4] = t.tyz;
+    s[5] = t.tzx;
+    de[2] = t.x;
+  }
+  // The return with the converged multiplier g: stress, history and thickness strain.
+  void finish(const Trial& t, double g, double* s, double* h, double de[6]) const {
+    if (kinematic)
+      finish<true>(t, g, s, h, de);
+    else
+      finish<false>(t, g, s, h, de);
+  }
+  template <bool Kinematic>
+  void finish(const Trial& t, double g, double* s, double* h, double de[6]) const {
+    const double fp = 1.0 / (1.0 + a * g), fd = 1.0 / (1.0 + b * g);
+    const double Pn = t.P * fp, Dn = t.D * fd;
     const double nxx = 0.5 * (Pn + Dn), nyy = 0.5 * (Pn - Dn);
-    const double nxy = exy * fd, nyz = eyz * fd, nzx = ezx * fd;
-    const double se = std::sqrt(cp * fp * fp + cd * fd * fd);
+    const double nxy = t.exy * fd, nyz = t.eyz * fd, nzx = t.ezx * fd;
+    const double se = std::sqrt(t.cp * fp * fp + t.cd * fd * fd);
     const double pz = -Pn / 3.0;  // xi_zz
     h[0] += 2.0 / 3.0 * g * se;
-    if (kinematic) {
+    if constexpr (Kinematic) {
       // alpha grows by hk g dev(eta).
       const double c = hk * g;
       h[1] += c * (nxx + pz);
@@ -212,15 +247,27 @@ struct PlaneStressJ2 {
     }
     // sigma = eta + b, b grown by hk g eta.
     const double grow = 1.0 + hk * g;
-    s[0] = grow * nxx + bxx;
-    s[1] = grow * nyy + byy;
+    s[0] = grow * nxx + t.bxx;
+    s[1] = grow * nyy + t.byy;
     s[2] = 0.0;
-    s[3] = grow * nxy + bxy;
-    s[4] = grow * nyz + byz;
-    s[5] = grow * nzx + bzx;
+    s[3] = grow * nxy + t.bxy;
+    s[4] = grow * nyz + t.byz;
+    s[5] = grow * nzx + t.bzx;
     // Total thickness strain: the elastic one that balances the plastic de_p,zz = g xi_zz
     // (incompressible flow) plus that plastic one.
-    de[2] = x + mu2 / modulus * g * pz;
+    de[2] = t.x + 2.0 * mu / modulus * g * pz;
+  }
+  void update(double* s, double* h, double de[6], double /*dt*/) const {
+    Trial t;
+    if (trial(s, h, de, t)) {
+      keep_trial(t, s, de);
+      return;
+    }
+    double g, low;
+    start(t, g, low);
+    for (int it = 0; it < kNewtonLimit; ++it)
+      if (!newton(t.cp, t.cd, t.Y, low, g)) break;
+    finish(t, g, s, h, de);
   }
   double* back_stress(double* h) const { return kinematic ? h + 1 : nullptr; }
   bool failed(const double* h) const { return h[0] >= failure_strain; }
