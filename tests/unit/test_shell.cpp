@@ -929,6 +929,58 @@ TEST(ShellEnergy, BalanceOfAPlasticPlateVibration) {
   }
 }
 
+// ------------------------------------------------------------------ batched kernel
+// The quadrilaterals are computed in batches of SIMD lanes (lagrange/shell_kernel.cpp); a
+// batch with a failed point takes the per-element path instead. Reference: that path;
+// tolerance: none (the kernel promises the same bits whatever the batching). Two copies of
+// a plate under the same prescribed stretching, bending and twisting motion (plastic,
+// warped), one with a point of element 0 marked failed so that its first batch (elements
+// 0-7) takes the per-element path, compared on every other element after 40 steps.
+TEST(ShellKernel, LanesEqualThePerElementPath) {
+  const MeshData mesh = quad_plate(Vec3(0, 0, 0), Vec3(0.016, 0.004, 0), {8, 2}, {1, 1}, "p", "p");
+  const std::string yaml =
+      "parts: {p: {material: m, section: s}}\n"
+      "materials: {m: {model: elastic_plastic, density: 7850, youngs_modulus: 210.0e9, "
+      "poissons_ratio: 0.3, yield_stress: 250.0e6, tangent_modulus: 2.0e9}}\n"
+      "sections: {s: {type: shell, thickness: 1.0e-3, integration_points: 5}}\n";
+  Structure a = build(mesh, yaml), b = build(mesh, yaml);
+  ShellSet& sb = dynamic_cast<ShellSet&>(*b.sets[0]);
+  sb.point_failed[0] = 1;
+  const double dt = 2e-7, k = 2.0 * std::numbers::pi / 0.01;
+  for (int step = 0; step < 40; ++step)
+    for (Structure* st : {&a, &b}) {
+      NodeData& nd = st->nodes;
+      for (Index n = 0; n < nd.size(); ++n) {
+        const double x = nd.x(0, n), y = nd.x(1, n);
+        nd.v.col(n) = Vec3(1e3 * (x - 0.008), -5e2 * (y - 0.002),
+                           std::sin(k * x) * std::cos(k * y) + 4e2 * x * y);
+        nd.w.col(n) = Vec3(30.0 * std::cos(k * x), -20.0 * std::sin(k * y), 5.0 * x);
+        nd.x.col(n) += dt * nd.v.col(n);
+      }
+      ASSERT_EQ(st->sets[0]->internal_forces(nd, dt).failed, -1);
+    }
+  const ShellSet& sa = shell(a);
+  EXPECT_GT(sa.max_plastic_strain(1), 1e-3) << "the plate should yield";
+  const std::size_t np = static_cast<std::size_t>(sa.points());
+  const std::size_t nh = static_cast<std::size_t>(sa.history_stride());
+  for (std::size_t e = 1; e < static_cast<std::size_t>(sa.size()); ++e) {
+    const auto same = [&](const std::vector<double>& va, const std::vector<double>& vb,
+                          std::size_t per, const char* what) {
+      for (std::size_t i = e * per; i < (e + 1) * per; ++i)
+        EXPECT_EQ(va[i], vb[i]) << what << " of element " << e;
+    };
+    same(sa.stress, sb.stress, 6 * np, "stress");
+    same(sa.history, sb.history, nh * np, "history");
+    same(sa.thickness, sb.thickness, 1, "thickness");
+    same(sa.frame, sb.frame, 6, "frame");
+    same(sa.hourglass, sb.hourglass, kQuadHourglass, "hourglass resultants");
+    same(sa.internal_energy, sb.internal_energy, 1, "internal energy");
+    same(sa.hourglass_energy, sb.hourglass_energy, 1, "hourglass energy");
+    same(sa.element_dt, sb.element_dt, 1, "stable step");
+    same(sa.force, sb.force, 24, "nodal forces");
+  }
+}
+
 // ------------------------------------------------------------------ normals
 TEST(ShellNormals, FlippedElementIsFound) {
   MeshData mesh = quad_plate(Vec3(0, 0, 0), Vec3(1, 1, 0), {3, 3}, {1, 1}, "p", "p");
