@@ -711,7 +711,7 @@ struct PointSums {
 // The point loop of quad_through_j2 in lanes, on the batch's stress, history and failure
 // flags (every lane's state is stored, a lane without rates too: the caller puts its state
 // back).
-[[gnu::noinline, gnu::flatten]] void quad_j2_lanes(
+[[gnu::noinline, gnu::flatten, gnu::target_clones("avx2", "default")]] void quad_j2_lanes(
     const PlaneStressJ2 mat, const double* __restrict zetas, const double* __restrict weights,
     int np, std::size_t nh, double kappa, int count, double dt, double* __restrict stress,
     double* __restrict history, unsigned char* __restrict failed,
@@ -875,13 +875,15 @@ inline bool batch_unfailed(const ShellSet& set, std::size_t base, int count) {
   return any == 0;
 }
 
-// The stages as loops over a batch's lanes, in functions of their own so that the arrays
-// they touch are known not to overlap (restrict): the compiler vectorises these loops.
+// The stages as loops over a batch's lanes (and quad_j2_lanes above), in functions of their own so
+// that the arrays they touch are known not to overlap (restrict): the compiler vectorises these
+// loops. Each is compiled for AVX2 and for the build's own target, chosen when the program loads
+// (target_clones): a baseline x86-64 build, whose SSE2 cannot select on 64-bit masks, still
+// runs them vectorised on a machine with AVX2, with the same results.
 template <bool Warp>
-[[gnu::noinline, gnu::flatten]] void quad_rates_lanes(const NodePointers nodes,
-                                                      const std::int64_t* __restrict conn,
-                                                      const LaneFlag* __restrict active, int count,
-                                                      double dt, QuadBatch* __restrict b) {
+[[gnu::noinline, gnu::flatten, gnu::target_clones("avx2", "default")]] void quad_rates_lanes(
+    const NodePointers nodes, const std::int64_t* __restrict conn,
+    const LaneFlag* __restrict active, int count, double dt, QuadBatch* __restrict b) {
   for (int l = 0; l < count; ++l) {
     QuadRates o;
     quad_rates<Warp>(nodes, conn + 4 * l, dt, o);
@@ -897,7 +899,7 @@ template <bool Warp>
 // step and nodal forces (out); folded[l] is set for a lane whose end-of-step geometry
 // folded.
 template <bool Warp>
-[[gnu::noinline, gnu::flatten]] void quad_forces_lanes(
+[[gnu::noinline, gnu::flatten, gnu::target_clones("avx2", "default")]] void quad_forces_lanes(
     const QuadConstants k, const NodePointers nodes, const std::int64_t* __restrict conn, int count,
     double dt, const QuadBatch* __restrict b, const double* __restrict thickness,
     double (*__restrict hg)[kLanes], double* __restrict energy, double* __restrict edt,
