@@ -1,6 +1,8 @@
 // Penalty contact (lagrange/contact): action and reaction of the symmetric surface-to-surface
 // passes, Coulomb friction through the contact (slide, stick, decay), erosion exposing the
-// faces beneath, initial penetrations moved out or ignored, the stiffness- and mass-based
+// faces beneath, the convex-edge rules (a node off a face is not taken by its neighbour, a
+// node off an edge or vertex is caught at the edge point), initial penetrations moved out or
+// ignored, the stiffness- and mass-based
 // penalty formulas and the penalty in the stable step. Each model is loaded from a case text
 // by the same code as `plunge run`; the contact is then evaluated directly on positions and
 // velocities the test sets.
@@ -145,6 +147,169 @@ TEST(Contact, NodeUnderAConvexVertexMeetsTheShellOffset) {
     EXPECT_LT(st.nodes.x0.col(pass.slaves[i]).norm(), 1e-12);  // the middle node
     EXPECT_NEAR(r.gap, -1.03e-4, 5e-6);
     EXPECT_LT(c.force.z(), 0.0);  // pushed down, away from the ball
+  }
+}
+
+// A shell surface (t = 2 mm: offset 1 mm) with a convex ridge or apex, and the bottom nodes of a
+// small block 20 mm above it as node_to_surface slaves (solid nodes: no offset of their own).
+// `divisions` [2, 1] is a roof: two 5 x 10 mm quads whose common edge (x = 0) is raised by
+// `rise`; [2, 2] a pyramid: four 5 x 5 mm quads whose common corner is raised. One slave is
+// placed at p moving at 100 m/s towards the surface and the contact evaluated once
+// (dt = 1 us: an approach of 0.1 mm, enough for a new contact of that depth).
+struct ShellRidge {
+  Model m;
+  Index slave = -1;
+  std::vector<Index> surface;  // the shell's nodes
+  static constexpr double kDt = 1e-6, kSpeed = 100.0;
+  ShellRidge(int ny, double rise)
+      : m(load("units: SI\nmesh:\n"
+               "  - {generator: quad_plate, part: roof, min: [-0.005, -0.005, 0], max: [0.005, "
+               "0.005, 0], divisions: [2, " +
+               std::to_string(ny) +
+               "]}\n"
+               "  - {generator: hex_block, part: block, min: [-0.002, -0.002, 0.02], max: [0.002, "
+               "0.002, 0.024], divisions: [1, 1, 1]}\n"
+               "parts:\n  roof: {material: soft, section: plate}\n  block: {material: soft, "
+               "section: solid}\n"
+               "contact:\n  - {type: node_to_surface, name: roof, slave: {nodes: block.zmin}, "
+               "master: {parts: [roof]}}\n" +
+               kMaterials)),
+        surface(part_nodes(m.structure, "roof")) {
+    Structure& st = m.structure;
+    for (Index n : surface)
+      if (std::abs(st.nodes.x0(0, n)) < 1e-9 && (ny == 1 || std::abs(st.nodes.x0(1, n)) < 1e-9))
+        st.nodes.x(2, n) += rise;
+    slave = st.contacts.at(0).passes.at(0).slaves.front();
+  }
+  // The slave's contact after one evaluation with the slave at p.
+  const SlaveContact& touch(const Vec3& p) {
+    Structure& st = m.structure;
+    st.nodes.x.col(slave) = p;
+    st.nodes.v.col(slave) = Vec3(0.0, 0.0, -kSpeed);
+    evaluate(st, kDt);
+    const ContactPass& pass = st.contacts[0].passes[0];
+    const auto at = std::find(pass.slaves.begin(), pass.slaves.end(), slave) - pass.slaves.begin();
+    return pass.previous[static_cast<std::size_t>(at)];
+  }
+  // Segment whose nodes all have x0 on the side `sign` of the ridge (roof).
+  Index segment_on(double sign) const {
+    const ContactSegments& seg = m.structure.contacts[0].surfaces[0];
+    for (std::size_t k = 0; k < seg.size(); ++k) {
+      bool all = true;
+      for (Index n : seg.nodes[k])
+        all = all && sign * m.structure.nodes.x0(0, n) > -1e-9;
+      if (all) return static_cast<Index>(k);
+    }
+    return -1;
+  }
+};
+
+// The roof: ridge along y at x = 0, height H = 5 mm tan(10 deg); upward unit normals of the
+// faces x < 0 (A) and x > 0 (B). The shell's offset: half its 2 mm thickness.
+constexpr double kOffset = 1e-3;
+constexpr double kTilt = 10.0 * 3.14159265358979323846 / 180.0;
+const double kRise = 0.005 * std::tan(kTilt);
+const Vec3 kNormalA(-std::sin(kTilt), 0.0, std::cos(kTilt)),
+    kNormalB(std::sin(kTilt), 0.0, std::cos(kTilt));
+const Vec3 kRidge(0.0, 0.001, kRise);  // a point of the ridge line
+
+// A point at x = -0.2 mm (over face A, near the ridge) whose distance from A's plane is
+// `distance`. B's plane, continued past the ridge, lies 2 (0.2 mm) sin(10 deg) = 0.069 mm
+// above A's there.
+Vec3 over_a(double distance) {
+  const double x = -2e-4;
+  const double z = (distance + x * std::sin(kTilt)) / std::cos(kTilt);
+  return kRidge + Vec3(x, 0.0, z);
+}
+
+TEST(Contact, NodeOffAFaceIsNotTakenByItsNeighbourAcrossAConvexEdge) {
+  // 0.01 mm above A's offset surface: off the roof. B's offset plane continued past the
+  // ridge is 0.059 mm above the node and the node projects 0.37 mm beyond B's edge, inside
+  // B's rounded edge (half the distance, 0.47 mm): without the convex-edge rule (a convex
+  // surface is the intersection of its faces' half-spaces) B would take it 0.059 mm deep, a
+  // spring it never loaded. Geometry of the test first (1e-12), then no contact.
+  ShellRidge roof(1, kRise);
+  const Vec3 p = over_a(kOffset + 1e-5);
+  EXPECT_NEAR((p - kRidge).dot(kNormalA) - kOffset, 1e-5, 1e-12);
+  EXPECT_LT((p - kRidge).dot(kNormalB) - kOffset, -5e-5);
+  roof.touch(p);
+  EXPECT_EQ(roof.m.structure.contacts[0].in_contact, 0);
+}
+
+TEST(Contact, NodeNearAConvexEdgeIsCaughtOnceByItsOwnFace) {
+  // 0.05 mm inside A's offset surface near the ridge (0.119 mm inside B's continued plane):
+  // one contact, by A, 0.05 mm deep (geometry: 1e-9 m), the slave pushed along A's normal and
+  // A's nodes taking the reaction (round-off, 1e-12). Mirrored, by B: the face is chosen by
+  // the geometry, not by the order of the segments.
+  for (const double side : {1.0, -1.0}) {
+    ShellRidge roof(1, kRise);
+    Vec3 p = over_a(kOffset - 5e-5);
+    p.x() *= side;
+    const SlaveContact& r = roof.touch(p);
+    const Structure& st = roof.m.structure;
+    EXPECT_EQ(st.contacts[0].in_contact, 1);
+    EXPECT_EQ(r.segment, roof.segment_on(-side));
+    EXPECT_NEAR(r.gap, -5e-5, 1e-9);
+    const Vec3 normal = side > 0.0 ? kNormalA : kNormalB;
+    const Vec3 f = st.nodes.f.col(roof.slave);
+    ASSERT_GT(f.norm(), 0.0);
+    EXPECT_NEAR(f.normalized().dot(normal), 1.0, 1e-12);
+    const auto& sn = st.contacts[0].surfaces[0].nodes[static_cast<std::size_t>(r.segment)];
+    Vec3 reaction = Vec3::Zero();
+    for (Index n : roof.surface) {
+      const bool own = std::find(sn.begin(), sn.end(), n) != sn.end();
+      if (!own) {
+        EXPECT_EQ(st.nodes.f.col(n).norm(), 0.0);
+      }
+      reaction += st.nodes.f.col(n);
+    }
+    EXPECT_LT((reaction + f).norm(), 1e-12 * f.norm());
+  }
+}
+
+TEST(Contact, NodeOffAConvexEdgeOrVertexIsCaughtAtTheEdgePoint) {
+  // 0.9 mm straight above the ridge, inside the rounded offset surface (1 mm): it projects
+  // 0.9 sin(10 deg) = 0.16 mm beyond both faces' edges and is caught at the ridge (the
+  // weights on the two ridge nodes only), gap 0.9 cos(10 deg) - 1 = -0.1137 mm along the
+  // taken face's normal (geometry: 1e-9 m, 1e-12).
+  {
+    ShellRidge roof(1, kRise);
+    const double h = 9e-4;
+    const SlaveContact& r = roof.touch(kRidge + Vec3(0.0, 0.0, h));
+    const Structure& st = roof.m.structure;
+    ASSERT_EQ(st.contacts[0].in_contact, 1);
+    const auto& sn = st.contacts[0].surfaces[0].nodes[static_cast<std::size_t>(r.segment)];
+    Vec3 point = Vec3::Zero();
+    for (int a = 0; a < 4; ++a) {
+      point += r.w[a] * st.nodes.x.col(sn[static_cast<std::size_t>(a)]);
+      if (std::abs(st.nodes.x0(0, sn[static_cast<std::size_t>(a)])) > 1e-9) {
+        EXPECT_EQ(r.w[a], 0.0);
+      }
+    }
+    EXPECT_LT((point - kRidge).norm(), 1e-12);
+    EXPECT_NEAR(r.gap, h * std::cos(kTilt) - kOffset, 1e-9);
+    const Vec3 normal = r.segment == roof.segment_on(-1.0) ? kNormalA : kNormalB;
+    EXPECT_NEAR(r.normal.dot(normal), 1.0, 1e-12);
+    EXPECT_NEAR(st.nodes.f.col(roof.slave).normalized().dot(normal), 1.0, 1e-12);
+  }
+  // The pyramid: apex 0.5 mm above the corners of four 5 x 5 mm quads. 0.9 mm above the apex
+  // the node projects beyond all four faces and is caught at the apex (weight 1), gap
+  // 0.9 n_z - 1 with the faces' normal at the apex, n_z = 25 / sqrt(25^2 + 2 x 2.5^2)
+  // (edges (5, 0, 0.5) and (0, 5, 0.5) mm from the apex; 1e-9 m).
+  {
+    ShellRidge pyramid(2, 5e-4);
+    const double h = 9e-4;
+    const Vec3 apex(0.0, 0.0, 5e-4);
+    const SlaveContact& r = pyramid.touch(apex + Vec3(0.0, 0.0, h));
+    const Structure& st = pyramid.m.structure;
+    ASSERT_EQ(st.contacts[0].in_contact, 1);
+    const auto& sn = st.contacts[0].surfaces[0].nodes[static_cast<std::size_t>(r.segment)];
+    for (int a = 0; a < 4; ++a)
+      EXPECT_EQ(r.w[a], (st.nodes.x.col(sn[static_cast<std::size_t>(a)]) - apex).norm() < 1e-12
+                            ? 1.0
+                            : 0.0);
+    EXPECT_NEAR(r.gap, h * 25.0 / std::sqrt(25.0 * 25.0 + 2.0 * 2.5 * 2.5) - kOffset, 1e-9);
+    EXPECT_GT(st.nodes.f(2, pyramid.slave), 0.0);  // pushed up, off the apex
   }
 }
 
