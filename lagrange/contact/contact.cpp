@@ -305,6 +305,8 @@ void ContactInterface::set_up(NodeData& nodes, const std::vector<std::unique_ptr
     p.active.assign(p.slaves.size(), 1);
     p.contact.assign(p.slaves.size(), SlaveContact{});
     p.previous.assign(p.slaves.size(), SlaveContact{});
+    p.opposite.assign(p.slaves.size(), SlaveContact{});
+    p.previous_opposite.assign(p.slaves.size(), SlaveContact{});
     p.work.assign(3 * p.slaves.size(), 0.0);
   }
   // Search sizes from the segments' extent (the median, so that one large segment, a wall,
@@ -427,6 +429,47 @@ void ContactInterface::sort_if_needed(const NodeData& nodes) {
   ++sorts;
 }
 
+// The forces of a slave's contact `best` (its segment, weights, normal and gap set): penalty
+// spring, damping and friction (from `prev`, the slave's last contact of the same kind).
+void ContactInterface::load(const NodeData& nodes, const ContactSegments& m,
+                            const ContactPass& pass, std::size_t ii, double dt, double dt_k,
+                            const SlaveContact& prev, SlaveContact& best) const {
+  const Vec3Array& v = nodes.v;
+  if (best.segment >= 0 && (form == PenaltyForm::kStiffness || dt_k > 0.0)) {
+    const Index node = pass.slaves[ii];
+    const auto& sn = m.nodes[static_cast<std::size_t>(best.segment)];
+    const double ms = nodes.mass[static_cast<std::size_t>(node)];
+    double mm = 0.0;
+    Vec3 vm = Vec3::Zero();
+    for (int a = 0; a < 4; ++a) {
+      mm += best.w[a] * nodes.mass[static_cast<std::size_t>(sn[a])];
+      vm += best.w[a] * v.col(sn[a]);
+    }
+    const double meff = ms * mm / (ms + mm);
+    best.stiffness = form == PenaltyForm::kStiffness
+                         ? std::min(m.stiffness[static_cast<std::size_t>(best.segment)],
+                                    pass.slave_stiffness[ii])
+                         : scale * meff / (dt_k * dt_k);
+    const Vec3& n = best.normal;
+    best.elastic = -best.stiffness * best.gap * n;
+    const Vec3 vrel = v.col(node) - vm;
+    const double vn = vrel.dot(n);
+    if (damping > 0.0) {
+      const double c = damping * 2.0 * std::sqrt(best.stiffness * meff);
+      // Damping may not pull the surfaces together.
+      best.damping = std::max(-c * vn, -best.elastic.dot(n)) * n;
+    }
+    if (friction.active()) {
+      const double fn = (best.elastic + best.damping).dot(n);
+      const Vec3 vt = vrel - vn * n;
+      const Vec3 previous =
+          prev.segment >= 0 ? Vec3(prev.friction - prev.friction.dot(n) * n) : Vec3::Zero();
+      best.friction =
+          coulomb_update(friction, previous, Vec3(vt * dt), best.stiffness, fn, vt.norm()).force;
+    }
+  }
+}
+
 void ContactInterface::search(const NodeData& nodes, ContactPass& pass, double dt, bool first) {
   const ContactSegments& m = surfaces[static_cast<std::size_t>(pass.master)];
   const SegmentGrid& grid = grids[static_cast<std::size_t>(pass.master)];
@@ -439,9 +482,11 @@ void ContactInterface::search(const NodeData& nodes, ContactPass& pass, double d
   for (Index i = 0; i < ns; ++i) {
     const std::size_t ii = static_cast<std::size_t>(i);
     SlaveContact& out = pass.contact[ii];
+    SlaveContact& out2 = pass.opposite[ii];
     const SlaveContact& prev = pass.previous[ii];
+    const SlaveContact& prev2 = pass.previous_opposite[ii];
     double* work = &pass.work[3 * ii];
-    SlaveContact best;
+    SlaveContact best, best2;
     best.initial_gap = prev.initial_gap;
     if (pass.active[ii]) {
       const Index node = pass.slaves[ii];
@@ -449,14 +494,13 @@ void ContactInterface::search(const NodeData& nodes, ContactPass& pass, double d
       const auto [begin, end] = grid.candidates(p);
       const std::size_t in_cell = static_cast<std::size_t>(end - begin);
       const std::vector<Index>& large = grid.large();
-      double best_gap = 0.0;
       // Where the node is against segment s: false if s cannot take it (its own or its
-      // ring's, box, projection), else the projection, the side, the gap and whether s is
-      // the last step's segment or next to it.
+      // ring's, box, projection), else the projection, the side, the gap and the last step's
+      // contact (either) it continues: on that segment or one next to it (null: none).
       struct Located {
         Projection pr;
         double d, offset, side, gap;
-        bool continuing;
+        const SlaveContact* continuing;
       };
       auto locate = [&](std::size_t s, Located& l) {
         if (!m.exposed[s]) return false;
@@ -493,15 +537,19 @@ void ContactInterface::search(const NodeData& nodes, ContactPass& pass, double d
         // next segment (the side whose normal agrees with the last contact normal), so a
         // node that got past the mid-surface is pushed back, not through.
         // Continuing: the last step's segment or one next to it (sharing a node).
-        l.continuing = false;
-        if (prev.segment >= 0) {
-          const auto& ps = m.nodes[static_cast<std::size_t>(prev.segment)];
+        l.continuing = nullptr;
+        for (const SlaveContact* q : {&prev, &prev2})
+          if (q->segment == static_cast<Index>(s)) l.continuing = q;
+        for (const SlaveContact* q : {&prev, &prev2}) {
+          if (q->segment < 0 || l.continuing) continue;
+          const auto& ps = m.nodes[static_cast<std::size_t>(q->segment)];
           for (int a = 0; a < 4 && !l.continuing; ++a)
-            l.continuing = ps[a] == sn[0] || ps[a] == sn[1] || ps[a] == sn[2] || ps[a] == sn[3];
+            if (ps[a] == sn[0] || ps[a] == sn[1] || ps[a] == sn[2] || ps[a] == sn[3])
+              l.continuing = q;
         }
         l.side = 1.0;
         if (m.two_sided[s])
-          l.side = l.continuing ? (l.pr.normal.dot(prev.normal) >= 0.0 ? 1.0 : -1.0)
+          l.side = l.continuing ? (l.pr.normal.dot(l.continuing->normal) >= 0.0 ? 1.0 : -1.0)
                    : l.d >= 0.0 ? 1.0
                                 : -1.0;
         l.gap = l.side * l.d - l.offset;
@@ -517,6 +565,12 @@ void ContactInterface::search(const NodeData& nodes, ContactPass& pass, double d
       std::array<Vec3, kSeparated> off_point, off_normal;
       int n_off = 0;
       Located at;
+      // Segments that may take the node (all tests passed), the first kTaken of them: the
+      // contact is the one it penetrates least, and a second one the one it penetrates least
+      // among those pushing the opposite way.
+      constexpr int kTaken = 16;
+      std::array<SlaveContact, kTaken> taken;
+      int n_taken = 0;
       for (std::size_t c = 0; c < in_cell + large.size() && n_off < kSeparated; ++c) {
         const std::size_t s = static_cast<std::size_t>(c < in_cell ? begin[c] : large[c - in_cell]);
         if (!locate(s, at) || at.gap < 0.0 || at.gap > depth_limit) continue;
@@ -531,7 +585,7 @@ void ContactInterface::search(const NodeData& nodes, ContactPass& pass, double d
         const auto& sn = m.nodes[s];
         const Projection& pr = at.pr;
         const double offset = at.offset, side = at.side, gap = at.gap;
-        const bool continuing = at.continuing;
+        const SlaveContact* continuing = at.continuing;
         if (!(gap < 0.0) || gap < -depth_limit) continue;
         // A neighbour the node is off, that this segment falls away from (a convex edge
         // between them, seen from the node): the node is outside.
@@ -564,17 +618,38 @@ void ContactInterface::search(const NodeData& nodes, ContactPass& pass, double d
         const double beyond = gap - best.initial_gap;
         if (!continuing && !first && beyond < -shallow) continue;
         // Moving on to the next segment does not make the contact deeper at once either.
-        if (continuing && prev.segment != static_cast<Index>(s) && beyond < prev.gap - shallow)
+        if (continuing && continuing->segment != static_cast<Index>(s) &&
+            beyond < continuing->gap - shallow)
           continue;
-        if (best.segment >= 0 && gap <= best_gap) continue;
-        best_gap = gap;
-        best.segment = static_cast<Index>(s);
+        if (n_taken == kTaken) continue;
+        SlaveContact& t = taken[static_cast<std::size_t>(n_taken++)];
+        t.segment = static_cast<Index>(s);
         for (int a = 0; a < 4; ++a)
-          best.w[a] = pr.w[a];
-        best.normal = side * pr.normal;
-        best.gap = gap;
-        best.side = m.two_sided[s] ? side : 0.0;
+          t.w[a] = pr.w[a];
+        t.normal = side * pr.normal;
+        t.gap = gap;
+        t.side = m.two_sided[s] ? side : 0.0;
       }
+      // A node between two sheets (layers of a fold pressed together) is held by both: with
+      // one contact, the other sheet would go through it unresisted, and once deep it could
+      // not start (see above). First found wins ties (segment order).
+      int first_taken = -1, second_taken = -1;
+      for (int k = 0; k < n_taken; ++k)
+        if (first_taken < 0 || taken[static_cast<std::size_t>(k)].gap >
+                                   taken[static_cast<std::size_t>(first_taken)].gap)
+          first_taken = k;
+      for (int k = 0; k < n_taken && first_taken >= 0; ++k) {
+        const SlaveContact& t = taken[static_cast<std::size_t>(k)];
+        if (t.normal.dot(taken[static_cast<std::size_t>(first_taken)].normal) >= 0.0) continue;
+        if (second_taken < 0 || t.gap > taken[static_cast<std::size_t>(second_taken)].gap)
+          second_taken = k;
+      }
+      if (first_taken >= 0) {
+        const double initial_gap = best.initial_gap;
+        best = taken[static_cast<std::size_t>(first_taken)];
+        best.initial_gap = initial_gap;
+      }
+      if (second_taken >= 0) best2 = taken[static_cast<std::size_t>(second_taken)];
     }
     // Ignored initial penetration: only what goes deeper pushes; it fades as the node
     // comes out.
@@ -590,40 +665,10 @@ void ContactInterface::search(const NodeData& nodes, ContactPass& pass, double d
     // from the start likewise): a short step that lands on an output time would stiffen the
     // springs as 1 / dt^2, and the stiffer springs would shorten the next step.
     const double dt_k = std::max(dt, last_dt);
-    if (best.segment >= 0 && (form == PenaltyForm::kStiffness || dt_k > 0.0)) {
-      const Index node = pass.slaves[ii];
-      const auto& sn = m.nodes[static_cast<std::size_t>(best.segment)];
-      const double ms = nodes.mass[static_cast<std::size_t>(node)];
-      double mm = 0.0;
-      Vec3 vm = Vec3::Zero();
-      for (int a = 0; a < 4; ++a) {
-        mm += best.w[a] * nodes.mass[static_cast<std::size_t>(sn[a])];
-        vm += best.w[a] * v.col(sn[a]);
-      }
-      const double meff = ms * mm / (ms + mm);
-      best.stiffness = form == PenaltyForm::kStiffness
-                           ? std::min(m.stiffness[static_cast<std::size_t>(best.segment)],
-                                      pass.slave_stiffness[ii])
-                           : scale * meff / (dt_k * dt_k);
-      const Vec3& n = best.normal;
-      best.elastic = -best.stiffness * best.gap * n;
-      const Vec3 vrel = v.col(node) - vm;
-      const double vn = vrel.dot(n);
-      if (damping > 0.0) {
-        const double c = damping * 2.0 * std::sqrt(best.stiffness * meff);
-        // Damping may not pull the surfaces together.
-        best.damping = std::max(-c * vn, -best.elastic.dot(n)) * n;
-      }
-      if (friction.active()) {
-        const double fn = (best.elastic + best.damping).dot(n);
-        const Vec3 vt = vrel - vn * n;
-        const Vec3 previous =
-            prev.segment >= 0 ? Vec3(prev.friction - prev.friction.dot(n) * n) : Vec3::Zero();
-        best.friction =
-            coulomb_update(friction, previous, Vec3(vt * dt), best.stiffness, fn, vt.norm()).force;
-      }
-    }
+    load(nodes, m, pass, ii, dt, dt_k, prev, best);
+    load(nodes, m, pass, ii, dt, dt_k, prev2, best2);
     out = best;
+    out2 = best2;
     // Work of the interface forces on the structure over the step (trapezoidal rule): the
     // last step's forces and this step's, each on the relative motion of its own point.
     work[0] = work[1] = work[2] = 0.0;
@@ -636,7 +681,7 @@ void ContactInterface::search(const NodeData& nodes, ContactPass& pass, double d
           d -= r.w[a] * vv.col(sn[a]);
         return Vec3(d * dt);
       };
-      for (const SlaveContact* r : std::array<const SlaveContact*, 2>{&prev, &out}) {
+      for (const SlaveContact* r : std::array<const SlaveContact*, 4>{&prev, &out, &prev2, &out2}) {
         if (r->segment < 0) continue;
         const Vec3 du = relative(*r);
         work[0] += 0.5 * r->elastic.dot(du);
@@ -664,18 +709,20 @@ void ContactInterface::apply(const std::vector<std::unique_ptr<ElementSet>>& set
       energy -= p.work[3 * i];
       damping_energy -= p.work[3 * i + 1];
       friction_energy -= p.work[3 * i + 2];
-      const SlaveContact& c = p.contact[i];
-      if (c.segment < 0) continue;
-      const Vec3 F = c.elastic + c.damping + c.friction;
-      nodes.f.col(p.slaves[i]) += F;
-      const auto& sn = m.nodes[static_cast<std::size_t>(c.segment)];
-      for (int a = 0; a < 4; ++a)
-        nodes.f.col(sn[a]) -= c.w[a] * F;
-      force += sign * F;
-      max_penetration = std::max(max_penetration, -c.gap);
-      ++in_contact;
+      for (const SlaveContact* c : {&p.contact[i], &p.opposite[i]}) {
+        if (c->segment < 0) continue;
+        const Vec3 F = c->elastic + c->damping + c->friction;
+        nodes.f.col(p.slaves[i]) += F;
+        const auto& sn = m.nodes[static_cast<std::size_t>(c->segment)];
+        for (int a = 0; a < 4; ++a)
+          nodes.f.col(sn[a]) -= c->w[a] * F;
+        force += sign * F;
+        max_penetration = std::max(max_penetration, -c->gap);
+        ++in_contact;
+      }
     }
     std::swap(p.previous, p.contact);
+    std::swap(p.previous_opposite, p.opposite);
   }
 }
 
@@ -685,8 +732,10 @@ double ContactInterface::stable_dt(const NodeData& nodes, Index& node, int& part
   part = -1;
   for (const ContactPass& p : passes) {
     const ContactSegments& m = surfaces[static_cast<std::size_t>(p.master)];
-    for (std::size_t i = 0; i < p.slaves.size(); ++i) {
-      const SlaveContact& c = p.previous[i];  // the last evaluation
+    for (std::size_t k = 0; k < 2 * p.slaves.size(); ++k) {
+      const std::size_t i = k / 2;
+      // The last evaluation, both contacts of the slave.
+      const SlaveContact& c = k % 2 ? p.previous_opposite[i] : p.previous[i];
       if (c.segment < 0 || c.stiffness <= 0.0) continue;
       const auto& sn = m.nodes[static_cast<std::size_t>(c.segment)];
       const double ms = nodes.mass[static_cast<std::size_t>(p.slaves[i])];

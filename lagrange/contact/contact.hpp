@@ -34,8 +34,10 @@
 // than twice the normal approach of its step (deeper it would return energy its spring never
 // stored: a neighbour folding over the node, a fold the node is already past), counted
 // beyond an ignored initial penetration; it continues onto the segments next to its last
-// one. Single surface: a slave skips the segments of its first ring, and a
-// two-sided (shell) slave keeps its side from segment to segment.
+// one. A slave between two sheets (the layers of a fold pressed together) holds a second
+// contact, the segment it penetrates least among those pushing the opposite way: with one
+// contact the other sheet would pass through it. Single surface: a slave skips the segments of its
+// first ring, and a two-sided (shell) slave keeps its side from segment to segment.
 //
 // Eroded elements leave the surfaces: the surface of a solid part holds every face of its
 // elements, and a face counts while its element is active and the element across it (if
@@ -136,6 +138,9 @@ struct ContactPass {
   std::vector<char> active;
   std::vector<SlaveContact> contact;
   std::vector<SlaveContact> previous;
+  // A second contact per slave, pushing the opposite way (a node between two sheets).
+  std::vector<SlaveContact> opposite;
+  std::vector<SlaveContact> previous_opposite;
   std::vector<double> work;  // scratch per slave: elastic, damping, friction work (3 each)
 };
 
@@ -190,6 +195,9 @@ struct ContactInterface {
   void update_exposure(const std::vector<std::unique_ptr<ElementSet>>& sets, bool force_update);
   // `first`: the initial-penetration search at the start (any depth within the capture).
   void search(const NodeData& nodes, ContactPass& pass, double dt, bool first);
+  void load(const NodeData& nodes, const ContactSegments& m, const ContactPass& pass,
+            std::size_t ii, double dt, double dt_k, const SlaveContact& prev,
+            SlaveContact& best) const;
   void sort_if_needed(const NodeData& nodes);
 };
 

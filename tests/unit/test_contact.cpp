@@ -1,8 +1,8 @@
 // Penalty contact (lagrange/contact): action and reaction of the symmetric surface-to-surface
 // passes, Coulomb friction through the contact (slide, stick, decay), erosion exposing the
 // faces beneath, the convex-edge rules (a node off a face is not taken by its neighbour, a
-// node off an edge or vertex is caught at the edge point), initial penetrations moved out or
-// ignored, the stiffness- and mass-based
+// node off an edge or vertex is caught at the edge point), a node between two sheets held by
+// both, initial penetrations moved out or ignored, the stiffness- and mass-based
 // penalty formulas and the penalty in the stable step. Each model is loaded from a case text
 // by the same code as `plunge run`; the contact is then evaluated directly on positions and
 // velocities the test sets.
@@ -311,6 +311,50 @@ TEST(Contact, NodeOffAConvexEdgeOrVertexIsCaughtAtTheEdgePoint) {
     EXPECT_NEAR(r.gap, h * 25.0 / std::sqrt(25.0 * 25.0 + 2.0 * 2.5 * 2.5) - kOffset, 1e-9);
     EXPECT_GT(st.nodes.f(2, pyramid.slave), 0.0);  // pushed up, off the apex
   }
+}
+
+TEST(Contact, NodeBetweenTwoSheetsIsHeldByBoth) {
+  // Two parallel shell sheets (t = 2 mm: offsets 1 mm) 1.9 mm apart closing on a node midway
+  // at 50 m/s each: the node is 0.05 mm inside both offset surfaces. It holds two contacts,
+  // one per sheet, pushing opposite ways, so neither sheet passes through it (with one, the
+  // second would go through unresisted and, once deep, could not start). Equal depths and
+  // stiffnesses: the forces on the node cancel (round-off, 1e-12 of one), each sheet is
+  // pushed away from it.
+  Model m = load(
+      "units: SI\nmesh:\n"
+      "  - {generator: quad_plate, part: lower, min: [-0.005, -0.005, 0], max: [0.005, 0.005, "
+      "0], divisions: [2, 2]}\n"
+      "  - {generator: quad_plate, part: upper, min: [-0.005, -0.005, 0.0019], max: [0.005, "
+      "0.005, 0.0019], divisions: [2, 2]}\n"
+      "  - {generator: hex_block, part: block, min: [0.001, 0.001, 0.02], max: [0.003, 0.003, "
+      "0.022], divisions: [1, 1, 1]}\n"
+      "parts:\n  lower: {material: soft, section: plate}\n  upper: {material: soft, section: "
+      "plate}\n  block: {material: soft, section: solid}\n"
+      "contact:\n  - {type: node_to_surface, name: sheets, slave: {nodes: block.zmin}, master: "
+      "{parts: [lower, upper]}}\n" +
+      kMaterials);
+  Structure& st = m.structure;
+  ContactInterface& c = st.contacts.at(0);
+  const Index slave = c.passes.at(0).slaves.front();
+  st.nodes.x.col(slave) = Vec3(0.0012, 0.0013, 0.00095);
+  const double dt = 1e-6;
+  for (Index n : part_nodes(st, "lower"))
+    st.nodes.v(2, n) = 50.0;
+  for (Index n : part_nodes(st, "upper"))
+    st.nodes.v(2, n) = -50.0;
+  evaluate(st, dt);
+  EXPECT_EQ(c.in_contact, 2);
+  const ContactPass& pass = c.passes[0];
+  const SlaveContact& a = pass.previous.front();
+  const SlaveContact& b = pass.previous_opposite.front();
+  ASSERT_GE(a.segment, 0);
+  ASSERT_GE(b.segment, 0);
+  EXPECT_NEAR(a.gap, -5e-5, 1e-9);  // geometry: 0.95 mm from each mid-surface
+  EXPECT_NEAR(b.gap, -5e-5, 1e-9);
+  EXPECT_NEAR(a.normal.dot(b.normal), -1.0, 1e-12);
+  EXPECT_LT(st.nodes.f.col(slave).norm(), 1e-12 * a.elastic.norm());
+  EXPECT_LT(total_force(st, part_nodes(st, "lower")).z(), 0.0);
+  EXPECT_GT(total_force(st, part_nodes(st, "upper")).z(), 0.0);
 }
 
 // A 2 x 2 x 1 block 0.1 mm above a 4 x 4 x 1 floor, node_to_surface of the block's nodes on
