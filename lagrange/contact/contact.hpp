@@ -36,8 +36,8 @@
 // beyond an ignored initial penetration; it continues onto the segments next to its last
 // one. A slave between two sheets (the layers of a fold pressed together) holds a second
 // contact, the segment it penetrates least among those pushing the opposite way: with one
-// contact the other sheet would pass through it. Single surface: a slave skips the segments of its
-// first ring, and a two-sided (shell) slave keeps its side from segment to segment.
+// contact the other sheet would pass through it. Single surface: a slave skips the segments
+// of its first ring, and a two-sided (shell) slave keeps its side from segment to segment.
 //
 // Eroded elements leave the surfaces: the surface of a solid part holds every face of its
 // elements, and a face counts while its element is active and the element across it (if
