@@ -855,24 +855,20 @@ void EulerSolver::mm_sweep_tile(const Tile& t, MmScratch& s, int stage, double d
   auto hydro_at = [&](std::size_t l) {
     return ScalarHydro{mm_g_half_[l], mm_g_below_[l], mm_g_above_[l]};
   };
-  auto states_y = [&](int j, int k, double* qm, double* qp) {
-    const std::size_t l = static_cast<std::size_t>(j + gya.ghosts);
-    const ScalarCoef cm{gya.coef_minus[l]}, cp{gya.coef_plus[l]};
-    const std::ptrdiff_t b = grid_.pad(0, j, k), st = grid_.pad_stride(1);
-    if (gravity_axis_ == 1)
-      mm_states<L, NM>(vy, nm, b, st, nx, cm, cp, qm, qp, stride, hydro_at(l));
+  // Rows of faces normal to d (1: y, 2: z) at row (j, k).
+  auto states_across = [&](int d, int j, int k, double* qm, double* qp) {
+    const GridAxis& ga = grid_.axis(d);
+    const std::size_t l = static_cast<std::size_t>((d == 1 ? j : k) + ga.ghosts);
+    const ScalarCoef cm{ga.coef_minus[l]}, cp{ga.coef_plus[l]};
+    const std::ptrdiff_t b = grid_.pad(0, j, k), st = grid_.pad_stride(d);
+    const MmView& v = d == 1 ? vy : vz;
+    if (gravity_axis_ == d)
+      mm_states<L, NM>(v, nm, b, st, nx, cm, cp, qm, qp, stride, hydro_at(l));
     else
-      mm_states<L, NM>(vy, nm, b, st, nx, cm, cp, qm, qp, stride);
+      mm_states<L, NM>(v, nm, b, st, nx, cm, cp, qm, qp, stride);
   };
-  auto states_z = [&](int j, int k, double* qm, double* qp) {
-    const std::size_t l = static_cast<std::size_t>(k + gza.ghosts);
-    const ScalarCoef cm{gza.coef_minus[l]}, cp{gza.coef_plus[l]};
-    const std::ptrdiff_t b = grid_.pad(0, j, k), st = grid_.pad_stride(2);
-    if (gravity_axis_ == 2)
-      mm_states<L, NM>(vz, nm, b, st, nx, cm, cp, qm, qp, stride, hydro_at(l));
-    else
-      mm_states<L, NM>(vz, nm, b, st, nx, cm, cp, qm, qp, stride);
-  };
+  auto states_y = [&](int j, int k, double* qm, double* qp) { states_across(1, j, k, qm, qp); };
+  auto states_z = [&](int j, int k, double* qm, double* qp) { states_across(2, j, k, qm, qp); };
   const bool ax = active_[0], ay = active_[1], az = active_[2];
   double* xm = s.xm.data();
   double* xp = s.xp.data();

@@ -22,6 +22,17 @@ inline EulerMaterial stiffened_water(double gamma = 4.4, double p_inf = 6e8) {
   return {"water", w, false};
 }
 
+// The water of cases/dam-break: Tait, rho0 1000, reduced sound speed c0 = 25 m/s (n = 7),
+// cavitating at p = 0.
+inline TaitEos dam_break_water() {
+  TaitEos tait;
+  tait.rho0 = 1000.0;
+  tait.b = 1000.0 * 25.0 * 25.0 / 7.0;
+  tait.n = 7.0;
+  tait.p_min = 0.0;
+  return tait;
+}
+
 inline EulerMaterial air(double gamma = 1.4) {
   StiffenedGasEos a;  // ideal gas as the stiffened gas with p_inf = 0 (same EOS family)
   a.gamma = gamma;

@@ -173,11 +173,7 @@ double gresho_kinetic_ratio(bool low_mach, double mach, int n, double turns) {
 double free_surface_column_speed(double surface_cells, int axis = 2) {
   const double g = 9.80665, h = 0.1 / 32.0;
   const double height = surface_cells * h;
-  TaitEos tait;
-  tait.rho0 = 1000.0;
-  tait.b = 1000.0 * 25.0 * 25.0 / 7.0;
-  tait.n = 7.0;
-  tait.p_min = 0.0;
+  const TaitEos tait = dam_break_water();
   EulerGridSpec grid;
   grid.min = Vec3::Zero();
   grid.cells = {1, 1, 1};  // a column of one cell across: walls on the sides

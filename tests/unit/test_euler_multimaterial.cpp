@@ -340,15 +340,11 @@ TEST(EulerVoid, WaterColumnOnTheFloorStaysAtRest) {
   // VALIDATION.md, "Water at rest": the dam-break water (Tait, c0 = 25 m/s) fills a closed box
   // 0.1 m high in hydrostatic equilibrium, on the multi-material path (a void material beside
   // it, none of its volume). Reference: rest; tolerance: max |u| <= 1e-3 sqrt(g H) over
-  // 2 sqrt(H / g) (the bound VALIDATION.md sets for a column with a free surface; the plain
-  // rho g source of this path is not exact to round-off). Before the walls' ghosts carried the
-  // hydrostatic pressure, the floor rows rang at 2.2e-2 m/s (22 times the bound).
+  // 2 sqrt(H / g) (the bound VALIDATION.md sets for a column with a free surface; with the
+  // hydrostatic reconstruction of multimaterial.cpp the column rests to about 3e-14 m/s). Before
+  // the walls' ghosts carried the hydrostatic pressure, the floor rows rang at 2.2e-2 m/s.
   const double g = 9.80665, height = 0.1;
-  TaitEos tait;
-  tait.rho0 = 1000.0;
-  tait.b = 1000.0 * 25.0 * 25.0 / 7.0;
-  tait.n = 7.0;
-  tait.p_min = 0.0;
+  const TaitEos tait = dam_break_water();
   EulerGridSpec grid;
   grid.min = Vec3::Zero();
   grid.max = Vec3(0.025, 0.025, height);
