@@ -317,13 +317,13 @@ ClosedSurface::ClosedSurface(const Vec3Array& x, const std::vector<Face>& faces)
   normal_.resize(nt);
   for (std::size_t t = 0; t < nt; ++t) {
     const auto& v = tri[t];
-    normal_[t] = {face[t],
+    normal_[t] = {vertex.at(v[0]),
+                  vertex.at(v[1]),
+                  vertex.at(v[2]),
                   edge.at(key(v[0], v[1])).first,
                   edge.at(key(v[0], v[2])).first,
                   edge.at(key(v[1], v[2])).first,
-                  vertex.at(v[0]),
-                  vertex.at(v[1]),
-                  vertex.at(v[2])};
+                  face[t]};
   }
 
   // The hierarchy: a user geometry of the triangles (bounds rounded outward), one build thread
@@ -369,30 +369,7 @@ double ClosedSurface::signed_distance(const Vec3& p, Vec3* gradient) const {
   rtcInitPointQueryContext(&context);
   rtcPointQuery(static_cast<RTCScene>(scene_), &query, &context, &Query::visit, &q);
   const double d = std::sqrt(q.d2);
-  const std::array<Vec3, 7>& n = normal_[q.triangle];
-  Vec3 pseudo = n[0];
-  switch (q.feature) {
-    case TriangleFeature::kEdgeAB:
-      pseudo = n[1];
-      break;
-    case TriangleFeature::kEdgeAC:
-      pseudo = n[2];
-      break;
-    case TriangleFeature::kEdgeBC:
-      pseudo = n[3];
-      break;
-    case TriangleFeature::kVertexA:
-      pseudo = n[4];
-      break;
-    case TriangleFeature::kVertexB:
-      pseudo = n[5];
-      break;
-    case TriangleFeature::kVertexC:
-      pseudo = n[6];
-      break;
-    case TriangleFeature::kFace:
-      break;
-  }
+  const Vec3& pseudo = normal_[q.triangle][static_cast<std::size_t>(q.feature)];
   const bool inside = (p - q.nearest).dot(pseudo) < 0.0;
   if (gradient)
     *gradient = d > 0.0 ? Vec3((inside ? -1.0 : 1.0) * (p - q.nearest) / d) : Vec3::Zero();

@@ -36,7 +36,7 @@ struct Box3 {
 double clipped_volume(const Box3& b, const Vec3& n, double d);
 
 // Closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5) and the
-// feature it lies on.
+// feature it lies on (the order of the features indexes ClosedSurface's pseudo-normals).
 enum class TriangleFeature { kVertexA, kVertexB, kVertexC, kEdgeAB, kEdgeAC, kEdgeBC, kFace };
 struct TrianglePoint {
   Vec3 point;
@@ -73,7 +73,8 @@ class ClosedSurface {
 
  private:
   std::vector<Vec3> a_, b_, c_;
-  // Pseudo-normals per triangle: of its face, its edges ab, ac, bc, and its corners a, b, c.
+  // Pseudo-normals per triangle, indexed by TriangleFeature: of its corners a, b, c, its edges
+  // ab, ac, bc, and its face.
   std::vector<std::array<Vec3, 7>> normal_;
   Box3 bounds_;
   std::array<const std::vector<Vec3>*, 3> corners_{};  // a_, b_, c_ for the bounds callback
